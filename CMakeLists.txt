@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.25)
+project(sodasumo VERSION 0.1.0 LANGUAGES CXX)
+
+# Bouts must be bit-identical on every build type and machine: no contraction of
+# a*b+c into FMA, no fast-math, one language standard everywhere.
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
+endif()
+
+option(SODA_WERROR "Treat warnings as errors" OFF)
+option(SODA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SODA_BUILD_TESTS "Build the tests" ON)
+option(SODA_BUILD_BENCH "Build the benchmarks" ON)
+option(SODA_BUILD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+set(SODA_SHARED_MODELS "${CMAKE_SOURCE_DIR}/../shared/models" CACHE PATH
+    "Folder of real SodaConstructor models; tests that need it skip when absent")
+set(SODA_SHARED_REFERENCE "${CMAKE_SOURCE_DIR}/../shared/reference" CACHE PATH
+    "Folder of reference trajectories from the original engines")
+
+include(cmake/warnings.cmake)
+
+find_package(pugixml REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(tl-expected REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
+
+add_subdirectory(common)
+
+if(SODA_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(SODA_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+endif()
+if(SODA_BUILD_FUZZ)
+  add_subdirectory(fuzz)
+endif()

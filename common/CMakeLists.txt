@@ -1,0 +1,15 @@
+# soda_common: the engine. No I/O, no Boost; everything else links it.
+add_library(soda_common STATIC
+  src/model.cpp
+  src/model_xml.cpp
+  src/model_hash.cpp
+  src/ruleset.cpp
+  src/bout.cpp
+  src/classic/body.cpp
+  src/classic/broad_phase.cpp
+  src/classic/simulation.cpp
+)
+target_include_directories(soda_common PUBLIC include PRIVATE src)
+target_link_libraries(soda_common
+  PUBLIC tl::expected
+  PRIVATE soda_warnings pugixml::pugixml PkgConfig::XXHASH)

@@ -1,0 +1,406 @@
+// SodaConstructor v2 XML <-> soda::model.
+//
+// The file is an object graph: ConstructorApplication > field "model" > Model,
+// whose fields hold the physics parameters, the "nodes" list (Mass#n and
+// Node#n objects), the "springs" list (Spring#n and Muscle#n objects whose ends
+// are <ref refid="Mass#n"/>) and the "wave". The loader reads that structure,
+// not the 2008 SAX state machine, so it does not share that parser's
+// order-dependence; on every well-formed file the two read the same values.
+// Every refusal names the element (id or line) and what is wrong.
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <optional>
+#include <set>
+
+#include <pugixml.hpp>
+
+#include "soda/model_xml.hpp"
+
+namespace soda {
+
+namespace {
+
+constexpr const char* application_type = "com.sodaplay.soda.constructor2.ConstructorApplication";
+constexpr const char* model_type = "com.sodaplay.soda.constructor2.model.Model";
+constexpr const char* type_prefix = "com.sodaplay.soda.constructor2.model.";
+
+struct failure {
+  load_error error;
+};
+
+class reader {
+ public:
+  reader(std::string_view text, const model_limits& limits) : text_(text), limits_(limits) {}
+
+  std::string line_of(const pugi::xml_node& n) const {
+    const std::ptrdiff_t offset = n.offset_debug();
+    if (offset < 0) return {};
+    const auto end = text_.begin() + std::min<std::ptrdiff_t>(offset, std::ssize(text_));
+    return "line " + std::to_string(1 + std::count(text_.begin(), end, '\n'));
+  }
+
+  [[noreturn]] void fail(std::string where, std::string message) const {
+    throw failure{{std::move(where), std::move(message)}};
+  }
+  [[noreturn]] void fail_at(const pugi::xml_node& n, std::string message) const {
+    fail(line_of(n), std::move(message));
+  }
+
+  // "Mass#12" -> 12, for the given kind.
+  std::optional<int> id_number(std::string_view id, std::string_view kind) const {
+    if (id.size() <= kind.size() + 1 || id.substr(0, kind.size()) != kind || id[kind.size()] != '#')
+      return std::nullopt;
+    int n = 0;
+    const char* first = id.data() + kind.size() + 1;
+    const char* last = id.data() + id.size();
+    auto [ptr, ec] = std::from_chars(first, last, n);
+    if (ec != std::errc() || ptr != last || n < 1) return std::nullopt;
+    return n;
+  }
+
+  static pugi::xml_node field(const pugi::xml_node& object, const char* name) {
+    return object.find_child_by_attribute("field", "name", name);
+  }
+
+  double number(const pugi::xml_node& f, const std::string& where, const char* what) const {
+    const pugi::xml_node value = f.first_child();
+    if (std::strcmp(value.name(), "double") != 0 && std::strcmp(value.name(), "int") != 0 &&
+        std::strcmp(value.name(), "float") != 0)
+      fail(where, std::string(what) + " must be a <double>");
+    std::string_view s = value.text().get();
+    while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
+    while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
+    double v = 0;
+    auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (s.empty() || ec != std::errc() || ptr != s.data() + s.size())
+      fail(where, std::string(what) + " is not a number: '" + std::string(s.substr(0, 40)) + "'");
+    if (!std::isfinite(v)) fail(where, std::string(what) + " is not finite");
+    return v;
+  }
+
+  double required(const pugi::xml_node& object, const char* name, const std::string& where) const {
+    const pugi::xml_node f = field(object, name);
+    if (!f) fail(where, std::string("missing field '") + name + "'");
+    return number(f, where, name);
+  }
+
+  double optional_number(const pugi::xml_node& object, const char* name, const std::string& where,
+                         double fallback) const {
+    const pugi::xml_node f = field(object, name);
+    return f ? number(f, where, name) : fallback;
+  }
+
+  void check_range(double v, double lo, double hi, const std::string& where, const char* what) const {
+    if (v < lo || v > hi)
+      fail(where, std::string(what) + " = " + std::to_string(v) + " is outside the allowed range [" +
+                      std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  }
+
+  model read(const pugi::xml_document& doc) {
+    const pugi::xml_node app = doc.find_child_by_attribute("object", "type", application_type);
+    const pugi::xml_node mobj = app ? field(app, "model").child("object") : pugi::xml_node{};
+    if (!app || !mobj || std::strcmp(mobj.attribute("type").value(), model_type) != 0) {
+      const pugi::xml_node root = doc.document_element();
+      fail(line_of(root), std::string("not a SodaConstructor model: expected <object type=\"") +
+                              application_type + "\"> holding a " + model_type + ", found <" +
+                              root.name() + ">");
+    }
+    model m;
+    const std::string where = "Model";
+    m.friction = required(mobj, "friction", where);
+    m.gravity = required(mobj, "gravity", where);
+    m.springyness = required(mobj, "springyness", where);
+    check_range(m.friction, 0, 1, where, "friction");
+    check_range(m.gravity, -limits_.max_abs_gravity, limits_.max_abs_gravity, where, "gravity");
+    check_range(m.springyness, 0, limits_.max_springyness, where, "springyness");
+    m.surface_friction = optional_number(mobj, "surfaceFriction", where, 0.1);
+    m.surface_reflection = optional_number(mobj, "surfaceReflection", where, -0.75);
+    m.width = field(mobj, "width").child("int").text().as_int(0);
+    m.height = field(mobj, "height").child("int").text().as_int(0);
+    m.gravity_direction = field(mobj, "gravityDirection").child("int").text().as_int(1);
+    if (auto f = field(mobj, "autoReverse")) m.auto_reverse = f.child("boolean").text().as_bool(true);
+    if (auto f = field(mobj, "name")) m.name = f.child("string").text().get();
+    if (auto f = field(mobj, "comment")) m.comment = f.child("string").text().get();
+
+    const pugi::xml_node wave = field(mobj, "wave").child("object");
+    if (!wave) fail(where, "missing field 'wave'");
+    const std::string wwhere = wave.attribute("id").value();
+    m.wave_.amplitude = required(wave, "amplitude", wwhere);
+    m.wave_.phase = required(wave, "phase", wwhere);
+    m.wave_.speed = required(wave, "speed", wwhere);
+    check_range(m.wave_.amplitude, -limits_.max_abs_amplitude, limits_.max_abs_amplitude, wwhere, "amplitude");
+    check_range(m.wave_.phase, -limits_.max_abs_phase, limits_.max_abs_phase, wwhere, "phase");
+    check_range(m.wave_.speed, -limits_.max_abs_wave_speed, limits_.max_abs_wave_speed, wwhere, "speed");
+    if (auto f = field(wave, "direction")) m.wave_.direction = f.child("string").text().get();
+
+    read_nodes(field(mobj, "nodes"), m);
+    read_links(field(mobj, "springs"), m);
+    return m;
+  }
+
+  void read_nodes(const pugi::xml_node& nodes_field, model& m) {
+    if (!nodes_field) fail("Model", "missing field 'nodes' (the masses)");
+    std::set<int> node_ids;
+    for (const pugi::xml_node& o : nodes_field.child("list").children("object")) {
+      const std::string id = o.attribute("id").value();
+      const std::string where = id.empty() ? line_of(o) : id + " (" + line_of(o) + ")";
+      if (auto n = id_number(id, "Mass")) {
+        if (mass_index_.count(*n)) fail(where, "duplicate id " + id);
+        mass p;
+        p.id = *n;
+        p.x = required(o, "x", where);
+        p.y = required(o, "y", where);
+        p.vx = optional_number(o, "vx", where, 0);
+        p.vy = optional_number(o, "vy", where, 0);
+        const double c = limits_.max_abs_coordinate, v = limits_.max_abs_velocity;
+        check_range(p.x, -c, c, where, "x");
+        check_range(p.y, -c, c, where, "y");
+        check_range(p.vx, -v, v, where, "vx");
+        check_range(p.vy, -v, v, where, "vy");
+        mass_index_[*n] = 0;
+        m.masses.push_back(p);
+        if (m.masses.size() > limits_.max_masses)
+          fail(where, "more than " + std::to_string(limits_.max_masses) + " masses");
+      } else if (auto k = id_number(id, "Node")) {
+        if (!node_ids.insert(*k).second) fail(where, "duplicate id " + id);
+        fixed_node p;
+        p.id = *k;
+        p.x = required(o, "x", where);
+        p.y = required(o, "y", where);
+        const double c = limits_.max_abs_coordinate;
+        check_range(p.x, -c, c, where, "x");
+        check_range(p.y, -c, c, where, "y");
+        m.nodes.push_back(p);
+        if (m.nodes.size() > limits_.max_nodes)
+          fail(where, "more than " + std::to_string(limits_.max_nodes) + " nodes");
+      } else {
+        fail(where, "unexpected object '" + id + "' in the nodes list (expected Mass#n or Node#n)");
+      }
+    }
+    if (m.masses.empty()) fail("Model", "the model has no masses");
+    std::sort(m.masses.begin(), m.masses.end(), [](const mass& a, const mass& b) { return a.id < b.id; });
+    std::sort(m.nodes.begin(), m.nodes.end(), [](const fixed_node& a, const fixed_node& b) { return a.id < b.id; });
+    for (std::size_t i = 0; i < m.masses.size(); ++i) mass_index_[m.masses[i].id] = static_cast<int>(i);
+    node_ids_ = std::move(node_ids);
+  }
+
+  int end_ref(const pugi::xml_node& o, const char* which, const std::string& where) const {
+    const pugi::xml_node f = field(o, which);
+    if (!f) fail(where, std::string("missing end '") + which + "'");
+    const pugi::xml_node ref = f.child("ref");
+    const std::string target = ref.attribute("refid").value();
+    if (!ref || target.empty()) fail(where, std::string("end '") + which + "' is not a <ref refid=\"Mass#n\"/>");
+    if (id_number(target, "Node"))
+      fail(where, std::string("end '") + which + "' refers to " + target +
+                      ", a fixed point; SodaSumo does not permit fixed points in springs");
+    const auto n = id_number(target, "Mass");
+    if (!n) fail(where, std::string("end '") + which + "' refers to '" + target + "', which is not a mass");
+    const auto it = mass_index_.find(*n);
+    if (it == mass_index_.end())
+      fail(where, std::string("end '") + which + "' refers to " + target + ", which does not exist");
+    return it->second;
+  }
+
+  void read_links(const pugi::xml_node& springs_field, model& m) {
+    if (!springs_field) return;
+    std::set<int> spring_ids, muscle_ids;
+    for (const pugi::xml_node& o : springs_field.child("list").children("object")) {
+      const std::string id = o.attribute("id").value();
+      const std::string where = id.empty() ? line_of(o) : id + " (" + line_of(o) + ")";
+      const auto s = id_number(id, "Spring");
+      const std::optional<int> u = s ? std::nullopt : id_number(id, "Muscle");
+      if (!s && !u) fail(where, "unexpected object '" + id + "' in the springs list (expected Spring#n or Muscle#n)");
+      if (!(s ? spring_ids : muscle_ids).insert(s ? *s : *u).second) fail(where, "duplicate id " + id);
+      const int a = end_ref(o, "a", where), b = end_ref(o, "b", where);
+      if (a == b) fail(where, "both ends are the same mass, Mass#" + std::to_string(m.masses[a].id));
+      const double rest = required(o, "restLength", where);
+      check_range(rest, 0, limits_.max_rest_length, where, "restLength");
+      if (s) {
+        m.springs.push_back({*s, a, b, rest});
+      } else {
+        muscle mu{*u, a, b, rest, required(o, "amplitude", where), required(o, "phase", where)};
+        check_range(mu.amplitude, -limits_.max_abs_amplitude, limits_.max_abs_amplitude, where, "amplitude");
+        check_range(mu.phase, -limits_.max_abs_phase, limits_.max_abs_phase, where, "phase");
+        m.muscles.push_back(mu);
+      }
+      if (m.springs.size() + m.muscles.size() > limits_.max_links)
+        fail(where, "more than " + std::to_string(limits_.max_links) + " springs and muscles");
+    }
+    std::sort(m.springs.begin(), m.springs.end(), [](const spring& a, const spring& b) { return a.id < b.id; });
+    std::sort(m.muscles.begin(), m.muscles.end(), [](const muscle& a, const muscle& b) { return a.id < b.id; });
+  }
+
+ private:
+  std::string_view text_;
+  const model_limits& limits_;
+  std::map<int, int> mass_index_;  // Mass#n -> index in model::masses
+  std::set<int> node_ids_;
+};
+
+bool looks_like_html(std::string_view text) {
+  std::string head;
+  for (char c : text.substr(0, 512)) head += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return head.find("<!doctype html") != std::string::npos || head.find("<html") != std::string::npos;
+}
+
+}  // namespace
+
+tl::expected<model, load_error> load_model(std::string_view xml, const model_limits& limits) {
+  if (xml.size() > limits.max_file_bytes)
+    return tl::unexpected(load_error{"", "file is " + std::to_string(xml.size()) +
+                                             " bytes; the limit is " + std::to_string(limits.max_file_bytes)});
+  if (looks_like_html(xml))
+    return tl::unexpected(load_error{"line 1", "this is an HTML web page, not a SodaConstructor model "
+                                               "(a download that returned a page instead of the model?)"});
+  pugi::xml_document doc;
+  const pugi::xml_parse_result parsed = doc.load_buffer(xml.data(), xml.size(), pugi::parse_default, pugi::encoding_utf8);
+  reader r(xml, limits);
+  if (!parsed) {
+    const auto end = xml.begin() + std::min<std::ptrdiff_t>(parsed.offset, std::ssize(xml));
+    return tl::unexpected(load_error{"line " + std::to_string(1 + std::count(xml.begin(), end, '\n')),
+                                     std::string("not well-formed XML: ") + parsed.description()});
+  }
+  try {
+    return r.read(doc);
+  } catch (const failure& f) {
+    return tl::unexpected(f.error);
+  }
+}
+
+namespace {
+
+std::string format_double(double v) {
+  char buf[64];
+  auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  std::string s(buf, ptr);
+  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";  // Java's style: 55.0
+  return s;
+}
+
+std::string escape(std::string_view s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+class writer {
+ public:
+  void open(const std::string& tag) { line(tag); ++depth_; }
+  void close(const std::string& tag) { --depth_; line(tag); }
+  void line(const std::string& s) { out_.append(2 * depth_, ' ').append(s).append("\n"); }
+  void field_value(const char* name, const std::string& type, const std::string& value) {
+    open(std::string("<field name=\"") + name + "\">");
+    line("<" + type + ">" + value + "</" + type + ">");
+    close("</field>");
+  }
+  void field_double(const char* name, double v) { field_value(name, "double", format_double(v)); }
+  void field_string(const char* name, const std::string& s) {
+    open(std::string("<field name=\"") + name + "\">");
+    line(s.empty() ? "<string />" : "<string>" + escape(s) + "</string>");
+    close("</field>");
+  }
+  void field_ref(const char* name, int mass_id) {
+    open(std::string("<field name=\"") + name + "\">");
+    line("<ref refid=\"Mass#" + std::to_string(mass_id) + "\" />");
+    close("</field>");
+  }
+  void open_object(const std::string& id, const char* type) {
+    open("<object id=\"" + id + "\" type=\"" + type_prefix + type + "\">");
+  }
+  std::string take() { return std::move(out_); }
+
+ private:
+  std::string out_;
+  std::size_t depth_ = 0;
+};
+
+}  // namespace
+
+std::string export_model(const model& m) {
+  writer w;
+  w.line("<?xml version=\"1.0\" encoding=\"UTF-8\"?>");
+  w.open(std::string("<object id=\"ConstructorApplication#1\" type=\"") + application_type + "\">");
+  w.open("<field name=\"model\">");
+  w.open_object("Model#1", "Model");
+  w.field_value("autoReverse", "boolean", m.auto_reverse ? "true" : "false");
+  w.field_string("comment", m.comment);
+  w.field_double("friction", m.friction);
+  w.field_double("gravity", m.gravity);
+  w.field_value("gravityDirection", "int", std::to_string(m.gravity_direction));
+  w.field_value("height", "int", std::to_string(m.height));
+  w.open("<field name=\"metadata\">");
+  w.open_object("Metadata#1", "Metadata");
+  w.open("<field name=\"pairs\">");
+  w.line("<list class=\"java.util.Vector\" />");
+  w.close("</field>");
+  w.close("</object>");
+  w.close("</field>");
+  w.field_string("name", m.name);
+  w.open("<field name=\"nodes\">");
+  w.open("<list class=\"java.util.Vector\">");
+  for (const mass& p : m.masses) {
+    w.open_object("Mass#" + std::to_string(p.id), "Mass");
+    w.field_double("vx", p.vx);
+    w.field_double("vy", p.vy);
+    w.field_double("x", p.x);
+    w.field_double("y", p.y);
+    w.close("</object>");
+  }
+  for (const fixed_node& p : m.nodes) {
+    w.open_object("Node#" + std::to_string(p.id), "Node");
+    w.field_double("x", p.x);
+    w.field_double("y", p.y);
+    w.close("</object>");
+  }
+  w.close("</list>");
+  w.close("</field>");
+  w.open("<field name=\"springs\">");
+  w.open("<list class=\"java.util.Vector\">");
+  for (const spring& s : m.springs) {
+    w.open_object("Spring#" + std::to_string(s.id), "Spring");
+    w.field_ref("a", m.masses[s.a].id);
+    w.field_ref("b", m.masses[s.b].id);
+    w.field_double("restLength", s.rest_length);
+    w.close("</object>");
+  }
+  for (const muscle& s : m.muscles) {
+    w.open_object("Muscle#" + std::to_string(s.id), "Muscle");
+    w.field_ref("a", m.masses[s.a].id);
+    w.field_double("amplitude", s.amplitude);
+    w.field_ref("b", m.masses[s.b].id);
+    w.field_double("phase", s.phase);
+    w.field_double("restLength", s.rest_length);
+    w.close("</object>");
+  }
+  w.close("</list>");
+  w.close("</field>");
+  w.field_double("springyness", m.springyness);
+  w.field_double("surfaceFriction", m.surface_friction);
+  w.field_double("surfaceReflection", m.surface_reflection);
+  w.open("<field name=\"wave\">");
+  w.open_object("Wave#1", "Wave");
+  w.field_double("amplitude", m.wave_.amplitude);
+  w.field_string("direction", m.wave_.direction);
+  w.field_double("phase", m.wave_.phase);
+  w.field_double("speed", m.wave_.speed);
+  w.close("</object>");
+  w.close("</field>");
+  w.field_value("width", "int", std::to_string(m.width));
+  w.close("</object>");
+  w.close("</field>");
+  w.close("</object>");
+  return w.take();
+}
+
+}  // namespace soda

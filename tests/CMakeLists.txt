@@ -3,6 +3,7 @@ include(GoogleTest)
 add_executable(soda_tests
   test_support.cpp
   classic_reference_test.cpp
+  league_test.cpp
 )
 target_link_libraries(soda_tests PRIVATE soda_common soda_warnings GTest::gtest_main)
 target_compile_definitions(soda_tests PRIVATE

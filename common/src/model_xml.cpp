@@ -14,6 +14,7 @@
 #include <map>
 #include <optional>
 #include <set>
+#include <vector>
 
 #include <pugixml.hpp>
 
@@ -33,13 +34,17 @@ struct failure {
 
 class reader {
  public:
-  reader(std::string_view text, const model_limits& limits) : text_(text), limits_(limits) {}
+  reader(std::string_view text, const model_limits& limits) : text_(text), limits_(limits) {
+    for (std::size_t i = 0; i < text.size(); ++i)
+      if (text[i] == '\n') line_starts_.push_back(i + 1);
+  }
 
   std::string line_of(const pugi::xml_node& n) const {
     const std::ptrdiff_t offset = n.offset_debug();
     if (offset < 0) return {};
-    const auto end = text_.begin() + std::min<std::ptrdiff_t>(offset, std::ssize(text_));
-    return "line " + std::to_string(1 + std::count(text_.begin(), end, '\n'));
+    const auto after = std::upper_bound(line_starts_.begin(), line_starts_.end(),
+                                        static_cast<std::size_t>(offset));
+    return "line " + std::to_string(1 + (after - line_starts_.begin()));
   }
 
   [[noreturn]] void fail(std::string where, std::string message) const {
@@ -65,38 +70,46 @@ class reader {
     return object.find_child_by_attribute("field", "name", name);
   }
 
-  double number(const pugi::xml_node& f, const std::string& where, const char* what) const {
+  // "Mass#3 (line 17)": the object's id and the line of the node at fault.
+  std::string at(const std::string& id, const pugi::xml_node& n) const {
+    const std::string line = line_of(n);
+    if (id.empty()) return line;
+    return line.empty() ? id : id + " (" + line + ")";
+  }
+
+  // The number in field `name` of `object`, checked to lie in [lo, hi].
+  double number(const pugi::xml_node& f, const std::string& id, const char* name, double lo,
+                double hi) const {
+    const std::string where = at(id, f);
     const pugi::xml_node value = f.first_child();
     if (std::strcmp(value.name(), "double") != 0 && std::strcmp(value.name(), "int") != 0 &&
         std::strcmp(value.name(), "float") != 0)
-      fail(where, std::string(what) + " must be a <double>");
+      fail(where, std::string(name) + " must be a <double>");
     std::string_view s = value.text().get();
     while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
     while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
     double v = 0;
     auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
     if (s.empty() || ec != std::errc() || ptr != s.data() + s.size())
-      fail(where, std::string(what) + " is not a number: '" + std::string(s.substr(0, 40)) + "'");
-    if (!std::isfinite(v)) fail(where, std::string(what) + " is not finite");
+      fail(where, std::string(name) + " is not a number: '" + std::string(s.substr(0, 40)) + "'");
+    if (!std::isfinite(v)) fail(where, std::string(name) + " is not finite");
+    if (v < lo || v > hi)
+      fail(where, std::string(name) + " = " + std::to_string(v) + " is outside the allowed range [" +
+                      std::to_string(lo) + ", " + std::to_string(hi) + "]");
     return v;
   }
 
-  double required(const pugi::xml_node& object, const char* name, const std::string& where) const {
+  double required(const pugi::xml_node& object, const char* name, const std::string& id, double lo,
+                  double hi) const {
     const pugi::xml_node f = field(object, name);
-    if (!f) fail(where, std::string("missing field '") + name + "'");
-    return number(f, where, name);
+    if (!f) fail(at(id, object), std::string("missing field '") + name + "'");
+    return number(f, id, name, lo, hi);
   }
 
-  double optional_number(const pugi::xml_node& object, const char* name, const std::string& where,
-                         double fallback) const {
+  double optional_number(const pugi::xml_node& object, const char* name, const std::string& id,
+                         double fallback, double lo, double hi) const {
     const pugi::xml_node f = field(object, name);
-    return f ? number(f, where, name) : fallback;
-  }
-
-  void check_range(double v, double lo, double hi, const std::string& where, const char* what) const {
-    if (v < lo || v > hi)
-      fail(where, std::string(what) + " = " + std::to_string(v) + " is outside the allowed range [" +
-                      std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    return f ? number(f, id, name, lo, hi) : fallback;
   }
 
   model read(const pugi::xml_document& doc) {
@@ -110,14 +123,12 @@ class reader {
     }
     model m;
     const std::string where = "Model";
-    m.friction = required(mobj, "friction", where);
-    m.gravity = required(mobj, "gravity", where);
-    m.springyness = required(mobj, "springyness", where);
-    check_range(m.friction, 0, 1, where, "friction");
-    check_range(m.gravity, -limits_.max_abs_gravity, limits_.max_abs_gravity, where, "gravity");
-    check_range(m.springyness, 0, limits_.max_springyness, where, "springyness");
-    m.surface_friction = optional_number(mobj, "surfaceFriction", where, 0.1);
-    m.surface_reflection = optional_number(mobj, "surfaceReflection", where, -0.75);
+    const model_limits& l = limits_;
+    m.friction = required(mobj, "friction", where, 0, 1);
+    m.gravity = required(mobj, "gravity", where, -l.max_abs_gravity, l.max_abs_gravity);
+    m.springyness = required(mobj, "springyness", where, 0, l.max_springyness);
+    m.surface_friction = optional_number(mobj, "surfaceFriction", where, 0.1, -1e9, 1e9);
+    m.surface_reflection = optional_number(mobj, "surfaceReflection", where, -0.75, -1e9, 1e9);
     m.width = field(mobj, "width").child("int").text().as_int(0);
     m.height = field(mobj, "height").child("int").text().as_int(0);
     m.gravity_direction = field(mobj, "gravityDirection").child("int").text().as_int(1);
@@ -126,14 +137,11 @@ class reader {
     if (auto f = field(mobj, "comment")) m.comment = f.child("string").text().get();
 
     const pugi::xml_node wave = field(mobj, "wave").child("object");
-    if (!wave) fail(where, "missing field 'wave'");
-    const std::string wwhere = wave.attribute("id").value();
-    m.wave_.amplitude = required(wave, "amplitude", wwhere);
-    m.wave_.phase = required(wave, "phase", wwhere);
-    m.wave_.speed = required(wave, "speed", wwhere);
-    check_range(m.wave_.amplitude, -limits_.max_abs_amplitude, limits_.max_abs_amplitude, wwhere, "amplitude");
-    check_range(m.wave_.phase, -limits_.max_abs_phase, limits_.max_abs_phase, wwhere, "phase");
-    check_range(m.wave_.speed, -limits_.max_abs_wave_speed, limits_.max_abs_wave_speed, wwhere, "speed");
+    if (!wave) fail(at(where, mobj), "missing field 'wave'");
+    const std::string wid = wave.attribute("id").value();
+    m.wave_.amplitude = required(wave, "amplitude", wid, -l.max_abs_amplitude, l.max_abs_amplitude);
+    m.wave_.phase = required(wave, "phase", wid, -l.max_abs_phase, l.max_abs_phase);
+    m.wave_.speed = required(wave, "speed", wid, -l.max_abs_wave_speed, l.max_abs_wave_speed);
     if (auto f = field(wave, "direction")) m.wave_.direction = f.child("string").text().get();
 
     read_nodes(field(mobj, "nodes"), m);
@@ -146,20 +154,16 @@ class reader {
     std::set<int> node_ids;
     for (const pugi::xml_node& o : nodes_field.child("list").children("object")) {
       const std::string id = o.attribute("id").value();
-      const std::string where = id.empty() ? line_of(o) : id + " (" + line_of(o) + ")";
+      const std::string where = at(id, o);
+      const double c = limits_.max_abs_coordinate, v = limits_.max_abs_velocity;
       if (auto n = id_number(id, "Mass")) {
         if (mass_index_.count(*n)) fail(where, "duplicate id " + id);
         mass p;
         p.id = *n;
-        p.x = required(o, "x", where);
-        p.y = required(o, "y", where);
-        p.vx = optional_number(o, "vx", where, 0);
-        p.vy = optional_number(o, "vy", where, 0);
-        const double c = limits_.max_abs_coordinate, v = limits_.max_abs_velocity;
-        check_range(p.x, -c, c, where, "x");
-        check_range(p.y, -c, c, where, "y");
-        check_range(p.vx, -v, v, where, "vx");
-        check_range(p.vy, -v, v, where, "vy");
+        p.x = required(o, "x", id, -c, c);
+        p.y = required(o, "y", id, -c, c);
+        p.vx = optional_number(o, "vx", id, 0, -v, v);
+        p.vy = optional_number(o, "vy", id, 0, -v, v);
         mass_index_[*n] = 0;
         m.masses.push_back(p);
         if (m.masses.size() > limits_.max_masses)
@@ -168,11 +172,8 @@ class reader {
         if (!node_ids.insert(*k).second) fail(where, "duplicate id " + id);
         fixed_node p;
         p.id = *k;
-        p.x = required(o, "x", where);
-        p.y = required(o, "y", where);
-        const double c = limits_.max_abs_coordinate;
-        check_range(p.x, -c, c, where, "x");
-        check_range(p.y, -c, c, where, "y");
+        p.x = required(o, "x", id, -c, c);
+        p.y = required(o, "y", id, -c, c);
         m.nodes.push_back(p);
         if (m.nodes.size() > limits_.max_nodes)
           fail(where, "more than " + std::to_string(limits_.max_nodes) + " nodes");
@@ -187,9 +188,10 @@ class reader {
     node_ids_ = std::move(node_ids);
   }
 
-  int end_ref(const pugi::xml_node& o, const char* which, const std::string& where) const {
+  int end_ref(const pugi::xml_node& o, const char* which, const std::string& id) const {
     const pugi::xml_node f = field(o, which);
-    if (!f) fail(where, std::string("missing end '") + which + "'");
+    if (!f) fail(at(id, o), std::string("missing end '") + which + "'");
+    const std::string where = at(id, f);
     const pugi::xml_node ref = f.child("ref");
     const std::string target = ref.attribute("refid").value();
     if (!ref || target.empty()) fail(where, std::string("end '") + which + "' is not a <ref refid=\"Mass#n\"/>");
@@ -209,22 +211,20 @@ class reader {
     std::set<int> spring_ids, muscle_ids;
     for (const pugi::xml_node& o : springs_field.child("list").children("object")) {
       const std::string id = o.attribute("id").value();
-      const std::string where = id.empty() ? line_of(o) : id + " (" + line_of(o) + ")";
+      const std::string where = at(id, o);
       const auto s = id_number(id, "Spring");
       const std::optional<int> u = s ? std::nullopt : id_number(id, "Muscle");
       if (!s && !u) fail(where, "unexpected object '" + id + "' in the springs list (expected Spring#n or Muscle#n)");
       if (!(s ? spring_ids : muscle_ids).insert(s ? *s : *u).second) fail(where, "duplicate id " + id);
-      const int a = end_ref(o, "a", where), b = end_ref(o, "b", where);
+      const int a = end_ref(o, "a", id), b = end_ref(o, "b", id);
       if (a == b) fail(where, "both ends are the same mass, Mass#" + std::to_string(m.masses[a].id));
-      const double rest = required(o, "restLength", where);
-      check_range(rest, 0, limits_.max_rest_length, where, "restLength");
+      const double rest = required(o, "restLength", id, 0, limits_.max_rest_length);
       if (s) {
         m.springs.push_back({*s, a, b, rest});
       } else {
-        muscle mu{*u, a, b, rest, required(o, "amplitude", where), required(o, "phase", where)};
-        check_range(mu.amplitude, -limits_.max_abs_amplitude, limits_.max_abs_amplitude, where, "amplitude");
-        check_range(mu.phase, -limits_.max_abs_phase, limits_.max_abs_phase, where, "phase");
-        m.muscles.push_back(mu);
+        const double amp = limits_.max_abs_amplitude, phase = limits_.max_abs_phase;
+        m.muscles.push_back({*u, a, b, rest, required(o, "amplitude", id, -amp, amp),
+                             required(o, "phase", id, -phase, phase)});
       }
       if (m.springs.size() + m.muscles.size() > limits_.max_links)
         fail(where, "more than " + std::to_string(limits_.max_links) + " springs and muscles");
@@ -236,6 +236,7 @@ class reader {
  private:
   std::string_view text_;
   const model_limits& limits_;
+  std::vector<std::size_t> line_starts_;  // offsets just after each newline
   std::map<int, int> mass_index_;  // Mass#n -> index in model::masses
   std::set<int> node_ids_;
 };

@@ -1,0 +1,103 @@
+// Whole bouts: directions, determinism across runs and threads, and pinned
+// trajectory hashes. A pinned hash changes only when the physics does: if a
+// change is meant to alter trajectories, say so in its commit and re-pin.
+#include <future>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "soda/bout.hpp"
+#include "test_support.hpp"
+
+namespace soda {
+namespace {
+
+bout_settings as_saved() {
+  bout_settings s;
+  s.left = direction::as_saved;
+  s.right = direction::as_saved;
+  return s;
+}
+
+TEST(Bout, RunsSecondsTimesFiftyPlusOneFrames) {
+  SODA_REQUIRE_SHARED_MODELS();
+  const model a = test::shared_model("daintywalker");
+  bout_settings s = as_saved();
+  s.seconds = 5;
+  EXPECT_EQ(run_bout(a, a, s).frames, 251);
+  s.seconds = 60;
+  EXPECT_EQ(run_bout(a, a, s).frames, 3001);
+}
+
+TEST(Bout, NoContactScoresTheArenaPosition) {
+  SODA_REQUIRE_SHARED_MODELS();
+  // Both lines lie still far apart: no contact, the score is (L.right + R.left)/20.
+  const model h = test::shared_model("horizontal_line");
+  const bout_result r = run_bout(h, h, as_saved());
+  EXPECT_FALSE(r.contact);
+  EXPECT_EQ(r.score, static_cast<int>((r.left_bounds.max_x + r.right_bounds.min_x) / 20));
+  EXPECT_EQ(r.result, winner::left);
+}
+
+TEST(Bout, AutoFlipsAModelThatWalksAwayFromItsOpponent) {
+  SODA_REQUIRE_SHARED_MODELS();
+  const model dainty = test::shared_model("daintywalker");
+  const int walks = natural_direction(dainty);
+  bout_settings s;  // auto on both sides
+  const bout_result r = run_bout(dainty, dainty, s);
+  EXPECT_EQ(r.left.flipped, walks < 0);
+  EXPECT_EQ(r.right.flipped, walks > 0);
+  s.left = direction::inverted;
+  s.right = direction::as_saved;
+  const bout_result forced = run_bout(dainty, dainty, s);
+  EXPECT_TRUE(forced.left.flipped);
+  EXPECT_FALSE(forced.right.flipped);
+  // A known natural direction gives the same bout as computing it.
+  bout_settings known;
+  known.left_natural = walks;
+  known.right_natural = walks;
+  EXPECT_EQ(run_bout(dainty, dainty, known).trajectory_hash, r.trajectory_hash);
+}
+
+TEST(Bout, SameTrajectoryOnEveryRunAndThread) {
+  SODA_REQUIRE_SHARED_MODELS();
+  const model a = test::shared_model("climber");
+  const model b = test::shared_model("monster_truck");
+  const std::uint64_t first = run_bout(a, b, bout_settings{}).trajectory_hash;
+  std::vector<std::future<std::uint64_t>> runs;
+  for (int i = 0; i < 4; ++i)
+    runs.push_back(std::async(std::launch::async, [&] { return run_bout(a, b, bout_settings{}).trajectory_hash; }));
+  for (auto& f : runs) EXPECT_EQ(f.get(), first);
+}
+
+struct pinned {
+  const char* left;
+  const char* right;
+  direction left_dir, right_dir;
+  std::uint64_t hash;
+  int score;
+};
+
+TEST(Bout, PinnedTrajectoryHashes) {
+  SODA_REQUIRE_SHARED_MODELS();
+  const pinned table[] = {
+      {"daintywalker", "carefulslug", direction::as_saved, direction::as_saved, 0x0222b074fecfb662, 277},
+      {"climber", "monster_truck", direction::as_saved, direction::as_saved, 0xf43356119db1b857, -87},
+      {"car", "treader", direction::as_saved, direction::as_saved, 0xde5150f454160934, -52},
+      {"roller", "climber", direction::automatic, direction::automatic, 0xae5ca01a77f3e1e9, 30},
+      {"wheel", "wheel", direction::automatic, direction::automatic, 0x8193bacc45125ae8, 43},
+      {"vertical_line", "ramp", direction::inverted, direction::as_saved, 0xdf342705c2bac1e8, -8},
+  };
+  for (const auto& p : table) {
+    bout_settings s;
+    s.left = p.left_dir;
+    s.right = p.right_dir;
+    const bout_result r = run_bout(test::shared_model(p.left), test::shared_model(p.right), s);
+    EXPECT_EQ(r.trajectory_hash, p.hash) << p.left << " vs " << p.right << ": 0x" << std::hex
+                                         << r.trajectory_hash << std::dec << ", score " << r.score;
+    EXPECT_EQ(r.score, p.score) << p.left << " vs " << p.right;
+  }
+}
+
+}  // namespace
+}  // namespace soda

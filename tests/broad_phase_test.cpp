@@ -1,0 +1,57 @@
+// The broad phase must be invisible: on every ordered pair of real models the
+// filtered pass produces exactly the hits of the all-pairs loop, in the same
+// order, and so the same trajectory bit for bit.
+#include <gtest/gtest.h>
+
+#include "soda/classic/simulation.hpp"
+#include "test_support.hpp"
+
+namespace soda {
+namespace {
+
+struct run {
+  std::vector<classic::hit_event> hits;
+  std::vector<double> final_positions;
+  int score;
+};
+
+run play(const model& l, const model& r, bool broad_phase, bool flip_left, bool flip_right) {
+  classic::simulation sim(l, &r, 850, flip_left, flip_right, broad_phase);
+  run out;
+  sim.record_hits(&out.hits);
+  while (sim.frame() < frames_for(60)) sim.step();
+  for (const auto* b : {&sim.left(), &sim.right()}) {
+    out.final_positions.insert(out.final_positions.end(), b->x.begin(), b->x.end());
+    out.final_positions.insert(out.final_positions.end(), b->y.begin(), b->y.end());
+  }
+  out.score = sim.score();
+  return out;
+}
+
+TEST(BroadPhase, SameHitsInTheSameOrderOnEveryRealPair) {
+  SODA_REQUIRE_SHARED_MODELS();
+  std::vector<model> models;
+  for (const auto& n : test::shared_model_names()) models.push_back(test::shared_model(n));
+  std::size_t total_hits = 0, pairs_with_hits = 0;
+  for (const auto& l : models) {
+    for (const auto& r : models) {
+      // Models facing each other (the right one's clock reversed) collide
+      // more, and differently, than as saved; play both.
+      for (const bool flip_right : {false, true}) {
+        const run all = play(l, r, false, false, flip_right);
+        const run filtered = play(l, r, true, false, flip_right);
+        ASSERT_EQ(filtered.hits.size(), all.hits.size()) << l.name << " vs " << r.name;
+        ASSERT_TRUE(filtered.hits == all.hits) << l.name << " vs " << r.name;
+        ASSERT_TRUE(filtered.final_positions == all.final_positions) << l.name << " vs " << r.name;
+        EXPECT_EQ(filtered.score, all.score);
+        total_hits += all.hits.size();
+        pairs_with_hits += !all.hits.empty();
+      }
+    }
+  }
+  std::cout << "  " << total_hits << " hits in " << pairs_with_hits << " of 392 bouts\n";
+  EXPECT_GT(pairs_with_hits, 150u);  // the comparison is not vacuous
+}
+
+}  // namespace
+}  // namespace soda

@@ -46,7 +46,7 @@ std::string read_file(const fs::path& p) {
 model load_or_die(const fs::path& p) {
   auto m = load_model(read_file(p));
   if (!m) throw std::runtime_error(p.string() + ": " + m.error().to_string());
-  if (m->name.empty()) m->name = p.stem().string();
+  m->name = p.stem().string();  // many real files say just "model"
   return *m;
 }
 

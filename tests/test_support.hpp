@@ -20,6 +20,7 @@ std::filesystem::path project_models_dir();
 bool have_shared_models();
 
 std::string read_file(const std::filesystem::path& p);
+// Loads a model named after its file, or throws.
 model load_or_die(const std::filesystem::path& p);
 model shared_model(const std::string& name);  // "daintywalker" -> ../shared/models/daintywalker.xml
 model project_model(const std::string& name);

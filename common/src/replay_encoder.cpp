@@ -3,6 +3,7 @@
 // so a decoder that adds them up lands on exactly the encoder's integers.
 // A record's length precedes its body, so each body is built in a scratch
 // buffer first.
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -36,8 +37,9 @@ void quantize_into(const body_view& left, const body_view& right, int shift,
     for (const double v : *values) out.push_back(quantize(v, shift, saturated));
 }
 
-replay_side side_of(const model& m, direction dir, bool flipped) {
-  replay_side s{m.name, dir, flipped, static_cast<int>(m.masses.size()), {}};
+replay_side side_of(const model& m, direction dir, const side_result& turned) {
+  replay_side s{turned.name, dir, turned.inverted, turned.mirrored,
+                static_cast<int>(m.masses.size()), {}};
   s.links.reserve(m.springs.size() + m.muscles.size());
   for (const spring& l : m.springs) s.links.push_back({l.a, l.b, false});
   for (const muscle& l : m.muscles) s.links.push_back({l.a, l.b, true});
@@ -47,7 +49,8 @@ replay_side side_of(const model& m, direction dir, bool flipped) {
 void put_side(std::vector<std::uint8_t>& out, const replay_side& s) {
   w::put_string(out, s.name);
   w::put_u8(out, w::direction_code(s.dir));
-  w::put_u8(out, s.flipped ? 1 : 0);
+  w::put_u8(out, static_cast<std::uint8_t>((s.inverted ? w::side_inverted : 0) |
+                                           (s.mirrored ? w::side_mirrored : 0)));
   w::put_varint(out, static_cast<std::uint64_t>(s.masses));
   w::put_varint(out, s.links.size());
   for (const replay_link& l : s.links) {
@@ -80,9 +83,10 @@ replay_encoder::replay_encoder(const bout_setup& setup, int keyframe_interval) {
   header_.seconds = s.seconds;
   header_.frames = setup.frames;
   header_.arena_width = s.arena_width;
+  header_.centre_x = setup.centre_x;
   header_.keyframe_interval = keyframe_interval;
-  header_.left = side_of(*setup.left, s.left, setup.left_flipped);
-  header_.right = side_of(*setup.right, s.right, setup.right_flipped);
+  header_.left = side_of(*setup.left, s.left, setup.left_side);
+  header_.right = side_of(*setup.right, s.right, setup.right_side);
   if (setup.left_start.x.size() != setup.left->masses.size() ||
       setup.right_start.x.size() != setup.right->masses.size())
     refuse("the start positions do not match the models");
@@ -97,6 +101,7 @@ void replay_encoder::append_header(std::vector<std::uint8_t>& out) const {
   w::put_varint(body, static_cast<std::uint64_t>(header_.seconds));
   w::put_varint(body, static_cast<std::uint64_t>(header_.frames));
   w::put_f64(body, header_.arena_width);
+  w::put_f64(body, header_.centre_x);
   w::put_varint(body, static_cast<std::uint64_t>(header_.keyframe_interval));
   w::put_u8(body, static_cast<std::uint8_t>(header_.quantum_shift));
   put_side(body, header_.left);
@@ -146,6 +151,7 @@ void replay_encoder::append_trailer(const bout_result& r, std::vector<std::uint8
     w::put_f64(body, r.contact->x);
   }
   w::put_le(body, r.trajectory_hash);
+  w::put_varint(body, static_cast<std::uint64_t>(std::max(r.tunnelled, 0)));
   w::put_varint(body, saturated_);
   put_record(out, record_kind::trailer, body);
 }

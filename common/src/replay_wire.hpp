@@ -6,7 +6,6 @@
 
 #include <array>
 #include <bit>
-#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
@@ -65,12 +64,6 @@ inline void put_string(std::vector<std::uint8_t>& out, std::string_view s) {
   out.insert(out.end(), s.begin(), s.end());
 }
 
-inline std::size_t varint_size(std::uint64_t v) {
-  std::size_t n = 1;
-  while (v >= 0x80) v >>= 7, ++n;
-  return n;
-}
-
 inline std::uint8_t direction_code(direction d) {
   switch (d) {
     case direction::as_saved:
@@ -79,9 +72,13 @@ inline std::uint8_t direction_code(direction d) {
       return 1;
     case direction::automatic:
       return 2;
+    case direction::mirrored:  // added after the first three: codes never change
+      return 3;
   }
   return 2;
 }
+
+inline constexpr std::uint8_t side_inverted = 1, side_mirrored = 2;  // the side flags byte
 
 inline std::uint8_t winner_code(winner w) {
   switch (w) {

@@ -73,9 +73,11 @@ struct replay_link {
 struct replay_side {
   std::string name;
   direction dir = direction::automatic;  // as requested in the settings
-  bool flipped = false;                  // as resolved for the bout
+  bool inverted = false;                 // as resolved: the muscle clock runs backwards
+  bool mirrored = false;                 // as resolved: reflected x -> -x before placement
   int masses = 0;
   std::vector<replay_link> links;  // springs first, then muscles
+  bool flipped() const { return inverted || mirrored; }
   bool operator==(const replay_side&) const = default;
 };
 
@@ -85,13 +87,13 @@ struct replay_header {
   int seconds = 0;
   int frames = 0;  // records run over frames 1..frames
   double arena_width = 0;
+  double centre_x = 0;  // the arena's centre in the positions' coordinates
   int keyframe_interval = default_keyframe_interval;  // frame f is a keyframe iff f % N == 0
   int quantum_shift = default_quantum_shift;
   replay_side left, right;
   std::vector<std::int64_t> start;  // quantized frame 0 (placed, before frame 1)
 
   std::size_t stride() const;  // values per frame: 2 * (left masses + right masses)
-  double quantum() const;      // px per unit
   bool operator==(const replay_header&) const = default;
 };
 
@@ -101,8 +103,9 @@ struct replay_result {
   winner result = winner::draw;
   std::optional<first_contact> contact;
   std::uint64_t trajectory_hash = 0;  // the engine's, over the unquantized doubles
+  int tunnelled = 0;                  // crossings left uncorrected (bout_result::tunnelled)
   std::uint64_t saturated = 0;        // values clamped to +-replay_max_abs_quantized (or NaN)
-  bool operator==(const replay_result&) const = default;
+  bool operator==(const replay_result&) const;  // first_contact has no ==
 };
 
 struct keyframe_entry {
@@ -217,7 +220,8 @@ class replay_stream_decoder {
 
   replay_header header_;
   bool has_header_ = false;
-  std::vector<std::int64_t> q_;  // quantized positions of frame_
+  std::vector<std::int64_t> q_;     // quantized positions of frame_
+  std::vector<std::int64_t> next_;  // a record's positions until it has fully decoded
   int frame_ = 0;
   std::optional<replay_result> result_;
 };
@@ -239,6 +243,8 @@ class replay_reader {
   replay_expected<frame_positions> positions(int f) const;
 
  private:
+  replay_reader() = default;
+
   std::span<const std::uint8_t> file_;
   replay_stream_decoder start_;  // holds the header, at frame 0
   replay_result result_;

@@ -281,14 +281,27 @@ std::string format_double(double v) {
   return s;
 }
 
+// pugixml's default parse drops text that is only whitespace and turns a literal
+// CR into LF, so neither would survive a reload: a leading whitespace character
+// and every CR go out as character references (found by fuzz/).
 std::string escape(std::string_view s) {
   std::string out;
-  for (char c : s) {
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const char c = s[i];
     switch (c) {
       case '&': out += "&amp;"; break;
       case '<': out += "&lt;"; break;
       case '>': out += "&gt;"; break;
       case '"': out += "&quot;"; break;
+      case '\r': out += "&#13;"; break;
+      case ' ':
+      case '\t':
+      case '\n':
+        if (i == 0)
+          out += "&#" + std::to_string(static_cast<int>(c)) + ";";
+        else
+          out += c;
+        break;
       default: out += c;
     }
   }

@@ -7,6 +7,7 @@
 #include "soda/classic/response.hpp"
 #include "soda/classic/score.hpp"
 #include "soda/classic/spring_force.hpp"
+#include "soda/crossing.hpp"
 
 namespace soda::classic {
 
@@ -59,20 +60,52 @@ int simulation::score() const {
 }
 
 void simulation::collide() {
-  if (left_.bounds.right < right_.bounds.left) return;
-  collide_masses<mass_side::left>(left_, right_);
-  collide_masses<mass_side::right>(right_, left_);
+  // Nothing can touch, or cross, while the models' swept extents are apart.
+  double left_right = left_.x[0], right_left = right_.x[0];
+  for (std::size_t i = 0; i < left_.size(); ++i) left_right = std::max({left_right, left_.x[i], left_.old_x[i]});
+  for (std::size_t i = 0; i < right_.size(); ++i) right_left = std::min({right_left, right_.x[i], right_.old_x[i]});
+  if (left_right < right_left) return;
+  if (use_broad_phase_) {
+    left_masses_broad_.prepare(mass_side::left, left_, right_);
+    right_masses_broad_.prepare(mass_side::right, right_, left_);
+  }
+  // The 2008 engine's own test: the boxes of the moved positions.
+  if (!(left_.bounds.right < right_.bounds.left)) {
+    collide_masses<mass_side::left>(left_, right_);
+    collide_masses<mass_side::right>(right_, left_);
+  }
+  count_tunnelling();
+}
+
+void simulation::count_tunnelling() {
+  auto count = [](const body& masses, const body& links, broad_phase& broad, bool filtered) {
+    int n = 0;
+    auto test = [&](std::size_t m, std::size_t i) {
+      const link& s = link_at(links, i);
+      const moving_point p{{masses.old_x[m], masses.old_y[m]}, {masses.x[m], masses.y[m]}};
+      const moving_point a{{links.old_x[s.a], links.old_y[s.a]}, {links.x[s.a], links.y[s.a]}};
+      const moving_point b{{links.old_x[s.b], links.old_y[s.b]}, {links.x[s.b], links.y[s.b]}};
+      n += find_crossing(p, a, b).has_value();
+    };
+    const std::size_t n_links = links.springs.size() + links.muscles.size();
+    for (std::size_t m = 0; m < masses.size(); ++m) {
+      if (filtered)
+        for (const std::uint32_t i : broad.swept_candidates(masses, m)) test(m, i);
+      else
+        for (std::size_t i = 0; i < n_links; ++i) test(m, i);
+    }
+    return n;
+  };
+  const bool filtered = use_broad_phase_ && left_masses_broad_.usable() && right_masses_broad_.usable();
+  tunnelled_ += count(left_, right_, left_masses_broad_, filtered) + count(right_, left_, right_masses_broad_, filtered);
 }
 
 template <mass_side Side>
 void simulation::collide_masses(body& masses, body& links) {
   const std::size_t n_springs = links.springs.size();
   const std::size_t n_links = n_springs + links.muscles.size();
-  bool filtered = false;
-  if (use_broad_phase_) {
-    broad_.prepare(Side, masses, links);
-    filtered = broad_.usable();
-  }
+  broad_phase& broad = Side == mass_side::left ? left_masses_broad_ : right_masses_broad_;
+  const bool filtered = use_broad_phase_ && broad.usable();
   auto test = [&](std::size_t m, double mx, double my, std::size_t i) {
     const bool is_muscle = i >= n_springs;
     const link& s = is_muscle ? links.muscles[i - n_springs] : links.springs[i];
@@ -88,7 +121,7 @@ void simulation::collide_masses(body& masses, body& links) {
     // the loop do not refresh it.
     const double mx = masses.x[m], my = masses.y[m];
     if (filtered) {
-      for (const std::uint32_t i : broad_.candidates(masses, m)) test(m, mx, my, i);
+      for (const std::uint32_t i : broad.candidates(masses, m)) test(m, mx, my, i);
     } else {
       for (std::size_t i = 0; i < n_links; ++i) test(m, mx, my, i);
     }

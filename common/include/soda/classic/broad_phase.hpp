@@ -7,6 +7,9 @@
 // therefore covers both ends at both times, and each mass's box its two
 // positions. A pair is dropped only when no hit case of the 2008 test can fire
 // for any position in those boxes (derivation in docs/classic-broad-phase.md).
+// Links that may be vertical or horizontal (rare) are tested for every mass;
+// the others sit in a grid, queried around the mass (left masses) or along its
+// rows to the right (right masses, whose 2008 parity ray points to +x).
 // Candidates come out in the all-pairs loop's order (springs, then muscles, by
 // index), so the narrow phase produces the same events in the same order.
 // Frames with a coordinate near the 2008 sentinels (|v| > 9000) or a NaN are
@@ -19,6 +22,7 @@
 #include <span>
 #include <vector>
 
+#include "soda/box_grid.hpp"
 #include "soda/classic/body.hpp"
 #include "soda/classic/detection.hpp"
 
@@ -35,15 +39,21 @@ class broad_phase {
   // Link indices to test for mass m (springs 0..S-1, then muscles S..), in order.
   std::span<const std::uint32_t> candidates(const body& masses, std::size_t m);
 
+  // Links whose swept box (both ends, start and end of frame) meets mass m's
+  // path box, for the tunnelling count after the pass (positions only shrink
+  // back to their old copies during a pass, so the boxes still cover them).
+  std::span<const std::uint32_t> swept_candidates(const body& masses, std::size_t m);
+
  private:
-  struct link_box {
-    double min_x, max_x, min_y, max_y;
-    bool maybe_vertical, maybe_horizontal;
-  };
+  bool passes(std::size_t i, double mx0, double mx1, double my0, double my1) const;
+
   mass_side side_ = mass_side::left;
   bool usable_ = false;
-  std::vector<link_box> boxes_;
-  std::vector<std::uint32_t> order_;  // by min_x ascending (left masses) or max_x descending
+  std::vector<aabb> boxes_;
+  std::vector<char> special_;  // may be vertical or horizontal: tested for every mass
+  std::vector<std::uint32_t> specials_;
+  std::vector<char> in_grid_;
+  box_grid grid_;              // the other links near the masses
   std::vector<std::uint32_t> out_;
 };
 

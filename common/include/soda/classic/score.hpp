@@ -6,13 +6,17 @@
 
 namespace soda::classic {
 
-inline int bout_score(double left_bound_right, double right_bound_left, double contact_x) {
-  const double s = (((left_bound_right - contact_x) + right_bound_left) - contact_x) / 20;
-  // Java's (int) saturates and maps NaN to 0; a C++ cast of those is undefined.
+// Java's (int): towards zero, saturating, NaN to 0 (a plain C++ cast of the
+// last two is undefined).
+inline int truncate_score(double s) {
   if (!(s == s)) return 0;
   if (s >= 2147483647.0) return 2147483647;
   if (s <= -2147483648.0) return -2147483647 - 1;
   return static_cast<int>(s);
+}
+
+inline int bout_score(double left_bound_right, double right_bound_left, double contact_x) {
+  return truncate_score((((left_bound_right - contact_x) + right_bound_left) - contact_x) / 20);
 }
 
 }  // namespace soda::classic

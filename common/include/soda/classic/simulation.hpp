@@ -15,6 +15,7 @@
 #include "soda/classic/broad_phase.hpp"
 #include "soda/classic/detection.hpp"
 #include "soda/classic/first_contact.hpp"
+#include "soda/swept_pairs.hpp"
 
 namespace soda::classic {
 
@@ -39,12 +40,16 @@ class simulation {
   const body& right() const { return right_; }
   const std::optional<first_contact>& contact() const { return contact_.contact(); }
   int score() const;
+  // Crossings of a mass through a link that ended a frame (reverts applied):
+  // not part of the 2008 rules, measured for comparison with arena.
+  int tunnelled() const { return tunnelled_; }
 
   // Appends every hit, in the order the pass handles them (for tests).
   void record_hits(std::vector<hit_event>* out) { hits_ = out; }
 
  private:
   void collide();
+  void count_tunnelling();
   template <mass_side Side>
   void collide_masses(body& masses, body& links);
 
@@ -52,8 +57,11 @@ class simulation {
   bool solo_;
   bool use_broad_phase_;
   int frame_ = 0;
+  int tunnelled_ = 0;
   first_contact_tracker contact_;
-  broad_phase broad_;
+
+  // One per direction: each keeps its own sort order from frame to frame.
+  broad_phase left_masses_broad_, right_masses_broad_;
   std::vector<hit_event>* hits_ = nullptr;
 };
 

@@ -8,6 +8,15 @@ add_library(soda_common STATIC
   src/classic/body.cpp
   src/classic/broad_phase.cpp
   src/classic/simulation.cpp
+  src/box_grid.cpp
+  src/crossing.cpp
+  src/swept_pairs.cpp
+  src/arena/contact.cpp
+  src/arena/contact_solver.cpp
+  src/arena/failsafe.cpp
+  src/arena/simulation.cpp
+  src/replay_encoder.cpp
+  src/replay_decoder.cpp
 )
 target_include_directories(soda_common PUBLIC include PRIVATE src)
 target_link_libraries(soda_common

@@ -3,6 +3,7 @@
 #include <bit>
 #include <cstdio>
 
+#include "soda/arena/simulation.hpp"
 #include "soda/classic/simulation.hpp"
 #include "trajectory_hash.hpp"
 
@@ -14,6 +15,7 @@ namespace soda {
 std::optional<direction> parse_direction(std::string_view name) {
   if (name == "as-saved") return direction::as_saved;
   if (name == "inverted") return direction::inverted;
+  if (name == "mirrored") return direction::mirrored;
   if (name == "auto") return direction::automatic;
   return std::nullopt;
 }
@@ -24,6 +26,8 @@ std::string_view to_string(direction d) {
       return "as-saved";
     case direction::inverted:
       return "inverted";
+    case direction::mirrored:
+      return "mirrored";
     case direction::automatic:
       return "auto";
   }
@@ -49,24 +53,73 @@ namespace {
 constexpr double natural_direction_width = 850;
 constexpr int natural_direction_frames = 3000;
 
+bounds bounds_of(const classic::body& b) {
+  // classic: the 2008 box of the last move; arena: the final positions.
+  return {b.bounds.left, b.bounds.right, b.bounds.bottom, b.bounds.top};
+}
+
 double centroid_x(const classic::body& b) {
   double sum = 0;
   for (const double x : b.x) sum += x;
   return b.size() ? sum / static_cast<double>(b.size()) : 0.0;
 }
 
-bool resolve_flip(direction d, const model& m, std::optional<int> natural, bool is_left) {
+// How a side is turned: `auto` faces the opponent, by running the muscles
+// backwards (classic, as the dissertation did) or by mirroring (arena).
+side_result resolve_side(direction d, const model& m, std::optional<int> natural, bool is_left,
+                         ruleset rules) {
+  side_result r;
+  r.name = m.name;
   switch (d) {
     case direction::as_saved:
-      return false;
+      break;
     case direction::inverted:
-      return true;
+      r.inverted = true;
+      break;
+    case direction::mirrored:
+      r.mirrored = true;
+      break;
     case direction::automatic: {
       const int walks = natural ? *natural : natural_direction(m);
-      return is_left ? walks < 0 : walks > 0;
+      const bool away = is_left ? walks < 0 : walks > 0;
+      (rules == ruleset::arena ? r.mirrored : r.inverted) = away;
+      break;
     }
   }
-  return false;
+  r.flipped = r.inverted || r.mirrored;
+  return r;
+}
+
+template <class Simulation>
+bout_result play(Simulation& sim, bout_setup& setup, frame_sink* sink) {
+  setup.left_start = {sim.left().x, sim.left().y};
+  setup.right_start = {sim.right().x, sim.right().y};
+  if (sink) sink->begin(setup);
+  trajectory_hasher hash;
+  while (sim.frame() < setup.frames) {
+    sim.step();
+    const auto& l = sim.left();
+    const auto& r = sim.right();
+    hash.add(l.x);
+    hash.add(l.y);
+    hash.add(r.x);
+    hash.add(r.y);
+    if (sink) sink->frame({sim.frame(), {l.x, l.y}, {r.x, r.y}});
+  }
+  bout_result result;
+  result.rules = setup.settings.rules;
+  result.frames = sim.frame();
+  result.score = sim.score();
+  result.result = result.score > 0 ? winner::left : result.score < 0 ? winner::right : winner::draw;
+  result.contact = sim.contact();
+  result.left = setup.left_side;
+  result.right = setup.right_side;
+  result.trajectory_hash = hash.digest();
+  result.left_bounds = bounds_of(sim.left());
+  result.right_bounds = bounds_of(sim.right());
+  result.tunnelled = sim.tunnelled();
+  if (sink) sink->end(result);
+  return result;
 }
 
 }  // namespace
@@ -81,67 +134,52 @@ int natural_direction(const model& m) {
 
 bout_result run_bout(const model& left, const model& right, const bout_settings& settings,
                      frame_sink* sink) {
-  const bool flip_left = resolve_flip(settings.left, left, settings.left_natural, true);
-  const bool flip_right = resolve_flip(settings.right, right, settings.right_natural, false);
-  const int frames = frames_for(settings.seconds);
+  bout_setup setup;
+  setup.left = &left;
+  setup.right = &right;
+  setup.settings = settings;
+  setup.left_side = resolve_side(settings.left, left, settings.left_natural, true, settings.rules);
+  setup.right_side = resolve_side(settings.right, right, settings.right_natural, false, settings.rules);
+  setup.frames = frames_for(settings.seconds);
 
-  classic::simulation sim(left, &right, settings.arena_width, flip_left, flip_right,
-                          settings.use_broad_phase);
-  if (sink) {
-    bout_setup setup{&left, &right, settings, flip_left, flip_right, frames,
-                     {sim.left().x, sim.left().y}, {sim.right().x, sim.right().y}};
-    sink->begin(setup);
+  if (settings.rules == ruleset::arena) {
+    setup.centre_x = 0;
+    arena::simulation sim(left, &right, {setup.left_side.mirrored, setup.left_side.inverted},
+                          {setup.right_side.mirrored, setup.right_side.inverted});
+    return play(sim, setup, sink);
   }
-  trajectory_hasher hash;
-  while (sim.frame() < frames) {
-    sim.step();
-    const auto& l = sim.left();
-    const auto& r = sim.right();
-    hash.add(l.x);
-    hash.add(l.y);
-    hash.add(r.x);
-    hash.add(r.y);
-    if (sink) sink->frame({sim.frame(), {l.x, l.y}, {r.x, r.y}});
-  }
-
-  bout_result result;
-  result.rules = settings.rules;
-  result.frames = sim.frame();
-  result.score = sim.score();
-  result.result = result.score > 0 ? winner::left : result.score < 0 ? winner::right : winner::draw;
-  result.contact = sim.contact();
-  result.left = {left.name, flip_left};
-  result.right = {right.name, flip_right};
-  result.trajectory_hash = hash.digest();
-  const auto& lb = sim.left().bounds;
-  const auto& rb = sim.right().bounds;
-  result.left_bounds = {lb.left, lb.right, lb.bottom, lb.top};
-  result.right_bounds = {rb.left, rb.right, rb.bottom, rb.top};
-  if (sink) sink->end(result);
-  return result;
+  setup.centre_x = settings.arena_width / 2;
+  const model l = setup.left_side.mirrored ? arena::mirror(left) : left;
+  const model r = setup.right_side.mirrored ? arena::mirror(right) : right;
+  classic::simulation sim(l, &r, settings.arena_width, setup.left_side.inverted,
+                          setup.right_side.inverted, settings.use_broad_phase);
+  return play(sim, setup, sink);
 }
 
 std::string describe(const bout_result& r) {
-  char line[512];
-  const char* l = r.left.name.empty() ? "left" : r.left.name.c_str();
-  const char* rt = r.right.name.empty() ? "right" : r.right.name.c_str();
-  std::string outcome;
+  auto side = [](const side_result& sr, const char* fallback) {
+    std::string n = sr.name.empty() ? fallback : sr.name;
+    if (sr.inverted) n += " (inverted)";
+    if (sr.mirrored) n += " (mirrored)";
+    return n;
+  };
+  const std::string l = side(r.left, "left"), rt = side(r.right, "right");
+  std::string out = l + " vs " + rt + " (" + std::string(to_string(r.rules)) + ", " +
+                    std::to_string(r.frames) + " frames): ";
   if (r.result == winner::draw)
-    outcome = "draw";
+    out += "draw";
   else
-    std::snprintf(line, sizeof line, "%s wins by %d", r.result == winner::left ? l : rt,
-                  r.score < 0 ? -r.score : r.score),
-        outcome = line;
-  std::string contact = "no contact";
+    out += (r.result == winner::left ? r.left.name : r.right.name) + " wins by " +
+           std::to_string(r.score < 0 ? -r.score : r.score);
   if (r.contact) {
-    std::snprintf(line, sizeof line, "first contact at frame %d, x = %.2f", r.contact->frame,
-                  r.contact->x);
-    contact = line;
+    char at[96];
+    std::snprintf(at, sizeof at, "; first contact at frame %d, x = %.2f", r.contact->frame, r.contact->x);
+    out += at;
+  } else {
+    out += "; no contact";
   }
-  std::snprintf(line, sizeof line, "%s%s vs %s%s (%s, %d frames): %s; %s", l,
-                r.left.flipped ? " (inverted)" : "", rt, r.right.flipped ? " (inverted)" : "",
-                std::string(to_string(r.rules)).c_str(), r.frames, outcome.c_str(), contact.c_str());
-  return line;
+  if (r.tunnelled) out += "; " + std::to_string(r.tunnelled) + " tunnelled";
+  return out;
 }
 
 }  // namespace soda

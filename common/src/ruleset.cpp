@@ -4,6 +4,7 @@ namespace soda {
 
 std::optional<ruleset> parse_ruleset(std::string_view name) {
   if (name == "classic") return ruleset::classic;
+  if (name == "arena") return ruleset::arena;
   return std::nullopt;
 }
 
@@ -11,6 +12,8 @@ std::string_view to_string(ruleset r) {
   switch (r) {
     case ruleset::classic:
       return "classic";
+    case ruleset::arena:
+      return "arena";
   }
   return "?";
 }

@@ -15,9 +15,11 @@
 namespace soda {
 
 enum class direction {
-  as_saved,  // muscles run as the file has them
-  inverted,  // "Invert Direction": the muscle clock runs backwards
-  automatic, // face the opponent: invert a model that walks away from it
+  as_saved,   // muscles run as the file has them
+  inverted,   // "Invert Direction": the muscle clock runs backwards
+  mirrored,   // the model reflected x -> -x before placement
+  automatic,  // face the opponent: turn a model that walks away from it
+              // (classic: inverted, as the dissertation did; arena: mirrored)
 };
 
 std::optional<direction> parse_direction(std::string_view name);
@@ -48,7 +50,9 @@ struct first_contact {
 
 struct side_result {
   std::string name;
-  bool flipped = false;
+  bool flipped = false;   // inverted or mirrored
+  bool inverted = false;  // muscle clock backwards
+  bool mirrored = false;  // reflected x -> -x
 };
 
 struct bout_result {
@@ -59,16 +63,22 @@ struct bout_result {
   std::optional<first_contact> contact;
   side_result left, right;
   std::uint64_t trajectory_hash = 0;  // XXH3-64 of every frame's positions
-  bounds left_bounds{}, right_bounds{};  // from the last frame's move
+  bounds left_bounds{}, right_bounds{};  // classic: from the last frame's move; arena: final
+  // Mass-through-link crossings that ended a frame uncorrected, summed over
+  // the bout (both models' masses).
+  int tunnelled = 0;
 };
 
 // What a frame sink learns before the first frame: the models as placed.
 struct bout_setup {
-  const model* left = nullptr;   // as loaded (before placement)
+  const model* left = nullptr;   // as loaded (before placement and mirroring)
   const model* right = nullptr;
   bout_settings settings;
-  bool left_flipped = false, right_flipped = false;
+  side_result left_side, right_side;  // names and how each side was turned
   int frames = 0;
+  // Where the arena's centre lies in the positions' coordinates: classic keeps
+  // the 2008 frame (centre at width/2), arena is centred (0).
+  double centre_x = 0;
   body_view left_start, right_start;  // placed positions before frame 1
 };
 

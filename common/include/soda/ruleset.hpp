@@ -8,6 +8,7 @@ namespace soda {
 
 enum class ruleset {
   classic,  // the 2008 SodaSumo engine, reproduced with its quirks
+  arena,    // classic model physics with fair, momentum-conserving collisions
 };
 
 std::optional<ruleset> parse_ruleset(std::string_view name);

@@ -1,0 +1,23 @@
+#include "soda/arena/contact.hpp"
+
+#include "soda/crossing.hpp"
+
+namespace soda::arena {
+
+void find_contacts(const classic::body& masses, const classic::body& links, swept_pairs& pairs,
+                   std::vector<mass_link_pair>& scratch, std::vector<contact_point>& out, bool again) {
+  out.clear();
+  if (again)
+    pairs.find_again(masses, links, scratch);
+  else
+    pairs.find(masses, links, scratch);
+  for (const auto& c : scratch) {
+    const classic::link& s = link_at(links, c.link);
+    const moving_point p{{masses.old_x[c.mass], masses.old_y[c.mass]}, {masses.x[c.mass], masses.y[c.mass]}};
+    const moving_point a{{links.old_x[s.a], links.old_y[s.a]}, {links.x[s.a], links.y[s.a]}};
+    const moving_point b{{links.old_x[s.b], links.old_y[s.b]}, {links.x[s.b], links.y[s.b]}};
+    if (const auto x = find_crossing(p, a, b)) out.push_back({c.mass, c.link, x->t, x->s, x->side_before});
+  }
+}
+
+}  // namespace soda::arena

@@ -1,0 +1,17 @@
+# sodasumo: the command-line tool. All logic lives in sodasumo_cli_lib so the
+# tests can drive it in-process; main.cpp only hands over argv.
+add_library(sodasumo_cli_lib STATIC
+  src/cli.cpp
+  src/files.cpp
+  src/bout_command.cpp
+  src/model_commands.cpp
+  src/replay_command.cpp
+  src/replay_svg.cpp
+)
+target_include_directories(sodasumo_cli_lib PUBLIC src)
+target_link_libraries(sodasumo_cli_lib
+  PUBLIC soda_common
+  PRIVATE soda_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+add_executable(sodasumo main.cpp)
+target_link_libraries(sodasumo PRIVATE sodasumo_cli_lib soda_warnings)

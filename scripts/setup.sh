@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Installs what SodaSumo needs on Debian 12 (run as root, or with sudo available).
+# Idempotent: installs only what is missing, so a second run costs a second.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build pkg-config git
+  libpugixml-dev nlohmann-json3-dev libcli11-dev libxxhash-dev libexpected-dev
+  libspdlog-dev libfmt-dev
+  libgtest-dev libbenchmark-dev
+)
+if [[ "${1:-}" == "--test" ]]; then
+  packages+=(clang libclang-rt-14-dev)  # the libFuzzer target
+fi
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  sudo=""
+  [[ $(id -u) -eq 0 ]] || sudo="sudo"
+  echo "setup: installing ${missing[*]}" >&2
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi

@@ -81,12 +81,12 @@ struct pinned {
 TEST(Bout, PinnedTrajectoryHashes) {
   SODA_REQUIRE_SHARED_MODELS();
   const pinned table[] = {
-      {"daintywalker", "carefulslug", direction::as_saved, direction::as_saved, 0x0222b074fecfb662, 277},
-      {"climber", "monster_truck", direction::as_saved, direction::as_saved, 0xf43356119db1b857, -87},
-      {"car", "treader", direction::as_saved, direction::as_saved, 0xde5150f454160934, -52},
-      {"roller", "climber", direction::automatic, direction::automatic, 0xae5ca01a77f3e1e9, 30},
-      {"wheel", "wheel", direction::automatic, direction::automatic, 0x8193bacc45125ae8, 43},
-      {"vertical_line", "ramp", direction::inverted, direction::as_saved, 0xdf342705c2bac1e8, -8},
+      {"daintywalker", "carefulslug", direction::as_saved, direction::as_saved, 0x8b2081da73cb8f2d, 277},
+      {"climber", "monster_truck", direction::as_saved, direction::as_saved, 0xeba1b699033e2dc2, -87},
+      {"car", "treader", direction::as_saved, direction::as_saved, 0x207eec1447435bf6, -52},
+      {"roller", "climber", direction::automatic, direction::automatic, 0x07fe2380f2009055, 34},
+      {"wheel", "wheel", direction::automatic, direction::automatic, 0xb2e20df3eea5bfce, 40},
+      {"vertical_line", "ramp", direction::inverted, direction::as_saved, 0x4b80bbc804245b46, -8},
   };
   for (const auto& p : table) {
     bout_settings s;

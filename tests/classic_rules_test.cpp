@@ -2,6 +2,7 @@
 // arithmetic (physics doc sections 6, 7, 12).
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include <gtest/gtest.h>
 
@@ -103,13 +104,20 @@ TEST(ClassicRules, MuscleLengthFollowsTheWave) {
   b.wave_amplitude = 0.5;
   b.wave_phase = 0.25;
   b.wave_speed = 0.01;
-  const link m{0, 1, 100.0, 1.0, 0.5};
-  b.counter = 0;  // sin(0.25 * 2 pi) = 1
-  EXPECT_DOUBLE_EQ(muscle_length(b, m), 150.0);
-  b.counter = 50;  // sin(0.75 * 2 pi) = -1
-  EXPECT_DOUBLE_EQ(muscle_length(b, m), 50.0);
+  // A muscle of phase 0.5: sin(2 pi 0.5) = 0, cos = -1.
+  const link m{0, 1, 100.0, 1.0, 0.5, std::sin(std::numbers::pi), std::cos(std::numbers::pi)};
+  b.counter = 0;  // sin(2 pi (0.5 - 0.25)) = 1
+  EXPECT_DOUBLE_EQ(muscle_length(b, m, wave_at(b)), 150.0);
+  b.counter = 50;  // sin(2 pi (0.5 + 0.5 - 0.25)) = -1
+  EXPECT_DOUBLE_EQ(muscle_length(b, m, wave_at(b)), 50.0);
   b.counter = -25;  // a flipped clock runs backwards: sin(0) = 0
-  EXPECT_NEAR(muscle_length(b, m), 100.0, 1e-12);
+  EXPECT_NEAR(muscle_length(b, m, wave_at(b)), 100.0, 1e-12);
+  // The same as the direct formula of the 2008 engine, to rounding.
+  for (const double n : {0.0, 1.0, 17.0, -333.0, 2999.0}) {
+    b.counter = n;
+    const double direct = 100.0 * (1.0 + 0.5 * 1.0 * std::sin((((0.01 * n) + 0.5) - 0.25) * 2.0 * std::numbers::pi));
+    EXPECT_NEAR(muscle_length(b, m, wave_at(b)), direct, 1e-12) << n;
+  }
 }
 
 }  // namespace

@@ -27,7 +27,8 @@ void forces_and_move(classic::body& b) {
   std::fill(b.ax.begin(), b.ax.end(), 0.0);
   std::fill(b.ay.begin(), b.ay.end(), 0.0);
   for (const classic::link& s : b.springs) classic::apply_spring_force(b, s, s.rest_length);
-  for (const classic::link& s : b.muscles) classic::apply_spring_force(b, s, classic::muscle_length(b, s));
+  const classic::wave_angle w = classic::wave_at(b);
+  for (const classic::link& s : b.muscles) classic::apply_spring_force(b, s, classic::muscle_length(b, s, w));
   classic::move_masses(b);
 }
 

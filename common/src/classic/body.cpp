@@ -1,6 +1,7 @@
 #include "soda/classic/body.hpp"
 
 #include <cmath>
+#include <numbers>
 
 namespace soda::classic {
 
@@ -13,7 +14,10 @@ box file_box(const model& m) {
 }
 
 link to_link(const spring& s) { return {s.a, s.b, s.rest_length, 0.0, 0.0}; }
-link to_link(const muscle& s) { return {s.a, s.b, s.rest_length, std::abs(s.amplitude), s.phase}; }
+link to_link(const muscle& s) {
+  const double p = s.phase * 2.0 * std::numbers::pi;
+  return {s.a, s.b, s.rest_length, std::abs(s.amplitude), s.phase, std::sin(p), std::cos(p)};
+}
 
 }  // namespace
 

@@ -9,60 +9,64 @@ namespace {
 
 constexpr double safe_range = 9000.0;
 
-bool in_range(double v) { return v >= -safe_range && v <= safe_range; }  // false for NaN
+bool in_range_value(double v) { return v >= -safe_range && v <= safe_range; }  // false for NaN
 
 }  // namespace
 
-void broad_phase::prepare(mass_side side, const body& masses, const body& links) {
+void mass_boxes::compute(const body& b) {
+  box.resize(b.size());
+  in_range = true;
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    const double x0 = b.x[i], x1 = b.old_x[i], y0 = b.y[i], y1 = b.old_y[i];
+    in_range = in_range && in_range_value(x0) && in_range_value(x1) && in_range_value(y0) && in_range_value(y1);
+    box[i] = {std::min(x0, x1), std::max(x0, x1), std::min(y0, y1), std::max(y0, y1)};
+  }
+  if (box.empty()) return;
+  extent = box[0];
+  for (const aabb& m : box) {
+    extent.min_x = std::min(extent.min_x, m.min_x);
+    extent.max_x = std::max(extent.max_x, m.max_x);
+    extent.min_y = std::min(extent.min_y, m.min_y);
+    extent.max_y = std::max(extent.max_y, m.max_y);
+  }
+}
+
+void broad_phase::prepare(mass_side side, const body& masses, const mass_boxes& mass_box, const body& links,
+                          const mass_boxes& link_box) {
   side_ = side;
+  masses_ = &mass_box;
+  usable_ = mass_box.in_range && link_box.in_range && masses.size() > 0;
+  if (!usable_) return;
   const std::size_t n_springs = links.springs.size();
   const std::size_t n = n_springs + links.muscles.size();
   boxes_.resize(n);
-  usable_ = true;
-  for (std::size_t i = 0; i < masses.size() && usable_; ++i)
-    usable_ = in_range(masses.x[i]) && in_range(masses.y[i]) && in_range(masses.old_x[i]) &&
-              in_range(masses.old_y[i]);
-  for (std::size_t i = 0; i < links.size() && usable_; ++i)
-    usable_ = in_range(links.x[i]) && in_range(links.y[i]) && in_range(links.old_x[i]) &&
-              in_range(links.old_y[i]);
-  if (!usable_) return;
-
   special_.assign(n, 0);
+  in_grid_.assign(n, 0);
   specials_.clear();
-  for (std::size_t i = 0; i < n; ++i) {
-    const link& s = i < n_springs ? links.springs[i] : links.muscles[i - n_springs];
-    const double ax[2] = {links.x[s.a], links.old_x[s.a]}, bx[2] = {links.x[s.b], links.old_x[s.b]};
-    const double ay[2] = {links.y[s.a], links.old_y[s.a]}, by[2] = {links.y[s.b], links.old_y[s.b]};
-    aabb& b = boxes_[i];
-    b.min_x = std::min({ax[0], ax[1], bx[0], bx[1]});
-    b.max_x = std::max({ax[0], ax[1], bx[0], bx[1]});
-    b.min_y = std::min({ay[0], ay[1], by[0], by[1]});
-    b.max_y = std::max({ay[0], ay[1], by[0], by[1]});
-    // Any mix of reverted and unreverted ends may be live when the pair is
-    // tested, so a link "may be" vertical or horizontal if any mix is.
-    const bool maybe_vertical = ax[0] == bx[0] || ax[0] == bx[1] || ax[1] == bx[0] || ax[1] == bx[1];
-    const bool maybe_horizontal = ay[0] == by[0] || ay[0] == by[1] || ay[1] == by[0] || ay[1] == by[1];
-    if (maybe_vertical || maybe_horizontal) {
-      special_[i] = 1;
-      specials_.push_back(static_cast<std::uint32_t>(i));
-    }
-  }
   // Only links that some mass of the other model could pass go into the grid:
   // those near the masses' extent (and, for right masses, anywhere right of
   // its left edge, for the parity ray). Usually a small part of the model.
-  double ex0 = masses.x[0], ex1 = masses.x[0], ey0 = masses.y[0], ey1 = masses.y[0];
-  for (std::size_t i = 0; i < masses.size(); ++i) {
-    ex0 = std::min({ex0, masses.x[i], masses.old_x[i]});
-    ex1 = std::max({ex1, masses.x[i], masses.old_x[i]});
-    ey0 = std::min({ey0, masses.y[i], masses.old_y[i]});
-    ey1 = std::max({ey1, masses.y[i], masses.old_y[i]});
-  }
-  in_grid_.assign(n, 0);
+  const aabb& e = mass_box.extent;
   for (std::size_t i = 0; i < n; ++i) {
-    if (special_[i]) continue;
-    const aabb& b = boxes_[i];
-    const bool y_overlap = b.min_y <= ey1 && b.max_y >= ey0;
-    in_grid_[i] = y_overlap && b.max_x >= ex0 && (side != mass_side::left || b.min_x <= ex1);
+    const link& s = i < n_springs ? links.springs[i] : links.muscles[i - n_springs];
+    const aabb& pa = link_box.box[s.a];
+    const aabb& pb = link_box.box[s.b];
+    aabb& b = boxes_[i];
+    b = {std::min(pa.min_x, pb.min_x), std::max(pa.max_x, pb.max_x), std::min(pa.min_y, pb.min_y),
+         std::max(pa.max_y, pb.max_y)};
+    // Any mix of reverted and unreverted ends may be live when the pair is
+    // tested, so a link "may be" vertical or horizontal if any mix is.
+    const double ax0 = links.x[s.a], ax1 = links.old_x[s.a], bx0 = links.x[s.b], bx1 = links.old_x[s.b];
+    const double ay0 = links.y[s.a], ay1 = links.old_y[s.a], by0 = links.y[s.b], by1 = links.old_y[s.b];
+    const bool maybe_vertical = ax0 == bx0 || ax0 == bx1 || ax1 == bx0 || ax1 == bx1;
+    const bool maybe_horizontal = ay0 == by0 || ay0 == by1 || ay1 == by0 || ay1 == by1;
+    if (maybe_vertical || maybe_horizontal) {
+      special_[i] = 1;
+      specials_.push_back(static_cast<std::uint32_t>(i));
+      continue;
+    }
+    const bool y_overlap = b.min_y <= e.max_y && b.max_y >= e.min_y;
+    in_grid_[i] = y_overlap && b.max_x >= e.min_x && (side != mass_side::left || b.min_x <= e.max_x);
   }
   grid_.build(boxes_, in_grid_);
 }
@@ -87,11 +91,11 @@ bool broad_phase::passes(std::size_t i, double mx0, double mx1, double my0, doub
   return horizontal || vertical;
 }
 
-std::span<const std::uint32_t> broad_phase::candidates(const body& masses, std::size_t m) {
-  const double mx0 = std::min(masses.x[m], masses.old_x[m]);
-  const double mx1 = std::max(masses.x[m], masses.old_x[m]);
-  const double my0 = std::min(masses.y[m], masses.old_y[m]);
-  const double my1 = std::max(masses.y[m], masses.old_y[m]);
+std::span<const std::uint32_t> broad_phase::candidates(std::size_t m) {
+  // The box from the start of the pass: reverts only move a mass back to its
+  // old copy, which the box already holds.
+  const aabb& mb = masses_->box[m];
+  const double mx0 = mb.min_x, mx1 = mb.max_x, my0 = mb.min_y, my1 = mb.max_y;
   out_.clear();
   // General links can only pass where their box shares the mass's rows: next
   // to the mass (left masses), or anywhere right of it (right masses: the
@@ -109,9 +113,8 @@ std::span<const std::uint32_t> broad_phase::candidates(const body& masses, std::
   return out_;
 }
 
-std::span<const std::uint32_t> broad_phase::swept_candidates(const body& masses, std::size_t m) {
-  const aabb path{std::min(masses.x[m], masses.old_x[m]), std::max(masses.x[m], masses.old_x[m]),
-                  std::min(masses.y[m], masses.old_y[m]), std::max(masses.y[m], masses.old_y[m])};
+std::span<const std::uint32_t> broad_phase::swept_candidates(std::size_t m) {
+  const aabb& path = masses_->box[m];
   out_.clear();
   grid_.query(path, out_);
   out_.insert(out_.end(), specials_.begin(), specials_.end());

@@ -18,7 +18,8 @@ void spring_forces(body& b) {
 }
 
 void muscle_forces(body& b) {
-  for (const link& s : b.muscles) apply_spring_force(b, s, muscle_length(b, s));
+  const wave_angle w = wave_at(b);
+  for (const link& s : b.muscles) apply_spring_force(b, s, muscle_length(b, s, w));
 }
 
 void clear_forces(body& b) {
@@ -61,13 +62,13 @@ int simulation::score() const {
 
 void simulation::collide() {
   // Nothing can touch, or cross, while the models' swept extents are apart.
-  double left_right = left_.x[0], right_left = right_.x[0];
-  for (std::size_t i = 0; i < left_.size(); ++i) left_right = std::max({left_right, left_.x[i], left_.old_x[i]});
-  for (std::size_t i = 0; i < right_.size(); ++i) right_left = std::min({right_left, right_.x[i], right_.old_x[i]});
-  if (left_right < right_left) return;
+  left_boxes_.compute(left_);
+  right_boxes_.compute(right_);
+  if (left_.size() == 0 || right_.size() == 0) return;
+  if (left_boxes_.extent.max_x < right_boxes_.extent.min_x) return;
   if (use_broad_phase_) {
-    left_masses_broad_.prepare(mass_side::left, left_, right_);
-    right_masses_broad_.prepare(mass_side::right, right_, left_);
+    left_masses_broad_.prepare(mass_side::left, left_, left_boxes_, right_, right_boxes_);
+    right_masses_broad_.prepare(mass_side::right, right_, right_boxes_, left_, left_boxes_);
   }
   // The 2008 engine's own test: the boxes of the moved positions.
   if (!(left_.bounds.right < right_.bounds.left)) {
@@ -90,7 +91,7 @@ void simulation::count_tunnelling() {
     const std::size_t n_links = links.springs.size() + links.muscles.size();
     for (std::size_t m = 0; m < masses.size(); ++m) {
       if (filtered)
-        for (const std::uint32_t i : broad.swept_candidates(masses, m)) test(m, i);
+        for (const std::uint32_t i : broad.swept_candidates(m)) test(m, i);
       else
         for (std::size_t i = 0; i < n_links; ++i) test(m, i);
     }
@@ -121,7 +122,7 @@ void simulation::collide_masses(body& masses, body& links) {
     // the loop do not refresh it.
     const double mx = masses.x[m], my = masses.y[m];
     if (filtered) {
-      for (const std::uint32_t i : broad.candidates(masses, m)) test(m, mx, my, i);
+      for (const std::uint32_t i : broad.candidates(m)) test(m, mx, my, i);
     } else {
       for (std::size_t i = 0; i < n_links; ++i) test(m, mx, my, i);
     }

@@ -18,7 +18,8 @@ struct link {
   int a = 0, b = 0;  // mass indices
   double rest_length = 0;
   double amplitude = 0;  // |muscle amplitude| (the 2008 engine takes abs); 0 for springs
-  double phase = 0;
+  double phase = 0;      // cycles
+  double sin_phase = 0, cos_phase = 1;  // of 2 pi phase (muscle_length.hpp)
 };
 
 // The 2008 bounding box starts at these sentinels, not at infinities.

@@ -28,27 +28,39 @@
 
 namespace soda::classic {
 
+// Per mass, the box of its position now and at the start of the frame (every
+// value a pass can read), their union, and whether all of it is in the range
+// where filtering is exact. Computed once per frame per model.
+struct mass_boxes {
+  std::vector<aabb> box;
+  aabb extent{};
+  bool in_range = false;
+  void compute(const body& b);
+};
+
 class broad_phase {
  public:
-  // Boxes every link of `links` for this pass. `masses` is the other model.
-  void prepare(mass_side side, const body& masses, const body& links);
+  // Boxes every link of `links` for this pass; `masses` is the other model.
+  void prepare(mass_side side, const body& masses, const mass_boxes& mass_box, const body& links,
+               const mass_boxes& link_box);
 
   // False when this frame must be tested on all pairs.
   bool usable() const { return usable_; }
 
   // Link indices to test for mass m (springs 0..S-1, then muscles S..), in order.
-  std::span<const std::uint32_t> candidates(const body& masses, std::size_t m);
+  std::span<const std::uint32_t> candidates(std::size_t m);
 
   // Links whose swept box (both ends, start and end of frame) meets mass m's
   // path box, for the tunnelling count after the pass (positions only shrink
   // back to their old copies during a pass, so the boxes still cover them).
-  std::span<const std::uint32_t> swept_candidates(const body& masses, std::size_t m);
+  std::span<const std::uint32_t> swept_candidates(std::size_t m);
 
  private:
   bool passes(std::size_t i, double mx0, double mx1, double my0, double my1) const;
 
   mass_side side_ = mass_side::left;
   bool usable_ = false;
+  const mass_boxes* masses_ = nullptr;
   std::vector<aabb> boxes_;
   std::vector<char> special_;  // may be vertical or horizontal: tested for every mass
   std::vector<std::uint32_t> specials_;

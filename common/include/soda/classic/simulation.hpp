@@ -62,6 +62,7 @@ class simulation {
 
   // One per direction: each keeps its own sort order from frame to frame.
   broad_phase left_masses_broad_, right_masses_broad_;
+  mass_boxes left_boxes_, right_boxes_;
   std::vector<hit_event>* hits_ = nullptr;
 };
 

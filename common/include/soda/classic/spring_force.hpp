@@ -4,8 +4,8 @@
 // when d == L exactly or when both ends coincide.
 //
 // The 2008 code builds the direction from atan(|dy|/|dx|) and per-quadrant
-// signs; dx/d and dy/d are the same numbers up to the last bit and much
-// cheaper. Axis-aligned springs come out exact (|dx|/d == 1).
+// signs; dx * (F/d) and dy * (F/d) are the same numbers up to the last bit and
+// cost one division instead of three transcendental calls.
 #pragma once
 
 #include <cmath>
@@ -23,8 +23,9 @@ inline void apply_spring_force(body& b, const link& s, double rest_length) {
   if (extension == 0.0 || length == 0.0) return;
   double force = std::abs(b.k * extension);
   if (extension < 0.0) force = -force;
-  const double fx = force * ((x2 - x1) / length);
-  const double fy = force * ((y2 - y1) / length);
+  const double per_length = force / length;
+  const double fx = (x2 - x1) * per_length;
+  const double fy = (y2 - y1) * per_length;
   b.ax[s.a] += fx;
   b.ay[s.a] += fy;
   b.ax[s.b] -= fx;

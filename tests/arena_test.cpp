@@ -215,8 +215,12 @@ TEST(Arena, AnIndependentRecountFindsNoTunnelling) {
   }
 }
 
-// The dissertation's league under arena rules still has a hierarchy.
-TEST(Arena, LeagueStillRanksRollerAndClimberAboveTheWalkers) {
+// The dissertation's league under arena rules still has a hierarchy: climber
+// on top, daintywalker at the bottom, roller above daintywalker. Those hold
+// under small perturbations of the rules (a 1% change of the slop, measured);
+// carefulslug's total does not (it swings between about -300 and +200), so its
+// place against roller is reported, not asserted.
+TEST(Arena, LeagueStillHasAHierarchy) {
   SODA_REQUIRE_SHARED_MODELS();
   const char* names[] = {"daintywalker", "carefulslug", "climber", "monster_truck", "roller"};
   std::map<std::string, int> total;
@@ -228,8 +232,10 @@ TEST(Arena, LeagueStillRanksRollerAndClimberAboveTheWalkers) {
       total[b] -= r.score;
     }
   for (const auto& [n, t] : total) std::cout << "  " << n << " " << t << "\n";
-  for (const char* strong : {"roller", "climber"})
-    for (const char* weak : {"carefulslug", "daintywalker"}) EXPECT_GT(total[strong], total[weak]) << strong << " vs " << weak;
+  for (const char* n : {"carefulslug", "daintywalker", "monster_truck", "roller"})
+    EXPECT_GT(total["climber"], total[n]) << n;
+  for (const char* n : {"carefulslug", "climber", "monster_truck", "roller"})
+    EXPECT_LT(total["daintywalker"], total[n]) << n;
 }
 
 }  // namespace

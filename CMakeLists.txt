@@ -29,8 +29,13 @@ find_package(CLI11 REQUIRED)
 find_package(tl-expected REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
+# Static archives of the two small C/C++ libraries the engine uses: a
+# `sodasumo bout` is a short process, and every shared object costs start-up.
+find_library(XXHASH_STATIC NAMES libxxhash.a REQUIRED)
+option(SODA_STATIC_RUNTIME "Link libstdc++ and libgcc statically into executables (faster start-up)" ON)
 
 add_subdirectory(common)
+add_subdirectory(cli)
 
 if(SODA_BUILD_TESTS)
   enable_testing()
@@ -39,6 +44,7 @@ if(SODA_BUILD_TESTS)
 endif()
 if(SODA_BUILD_BENCH)
   find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
 endif()
 if(SODA_BUILD_FUZZ)
   add_subdirectory(fuzz)

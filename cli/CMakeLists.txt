@@ -15,3 +15,6 @@ target_link_libraries(sodasumo_cli_lib
 
 add_executable(sodasumo main.cpp)
 target_link_libraries(sodasumo PRIVATE sodasumo_cli_lib soda_warnings)
+if(SODA_STATIC_RUNTIME AND NOT SODA_SANITIZE)
+  target_link_options(sodasumo PRIVATE -static-libstdc++ -static-libgcc)
+endif()

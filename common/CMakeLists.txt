@@ -21,4 +21,5 @@ add_library(soda_common STATIC
 target_include_directories(soda_common PUBLIC include PRIVATE src)
 target_link_libraries(soda_common
   PUBLIC tl::expected
-  PRIVATE soda_warnings pugixml::pugixml PkgConfig::XXHASH)
+  PRIVATE soda_warnings pugixml::static ${XXHASH_STATIC})
+target_include_directories(soda_common PRIVATE ${XXHASH_INCLUDE_DIRS})

@@ -15,7 +15,7 @@ add_executable(soda_tests
   cli_test.cpp
 )
 target_link_libraries(soda_tests PRIVATE sodasumo_cli_lib soda_common soda_warnings GTest::gtest_main
-  pugixml::pugixml PkgConfig::XXHASH nlohmann_json::nlohmann_json)
+  pugixml::static ${XXHASH_STATIC} nlohmann_json::nlohmann_json)
 target_compile_definitions(soda_tests PRIVATE
   SODA_SHARED_MODELS="${SODA_SHARED_MODELS}"
   SODA_SHARED_REFERENCE="${SODA_SHARED_REFERENCE}"

@@ -1,0 +1,9 @@
+# soda_bench: Google Benchmark timings of the classic engine. Results and the
+# commands that produced them are in docs/benchmarks.md; build in Release.
+add_executable(soda_bench soda_bench.cpp)
+target_link_libraries(soda_bench PRIVATE soda_common soda_warnings benchmark::benchmark)
+# Both folders can be overridden at run time with the environment variables of
+# the same names, so a Release build can be pointed at another checkout.
+target_compile_definitions(soda_bench PRIVATE
+  SODA_SHARED_MODELS="${SODA_SHARED_MODELS}"
+  SODA_PROJECT_MODELS="${CMAKE_SOURCE_DIR}/models")

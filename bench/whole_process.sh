@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# bench/whole_process.sh [BUILD_DIR]: wall-clock time of whole `sodasumo bout`
+# processes (start-up, loading two files, one 3001-frame classic bout with no
+# flips, JSON out), timed with hyperfine, against the 2008 Java engine's
+# per-process figures for the same three pairs. The target is 50x.
+#
+# BUILD_DIR defaults to build/bench (a Release build; see docs/benchmarks.md).
+# Models come from SODA_SHARED_MODELS, default ../shared/models. hyperfine's
+# JSON exports and the CLI's own output land in BUILD_DIR/whole_process/.
+# SODA_BENCH_RUNS sets the minimum number of timed runs (default 20).
+set -euo pipefail
+
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build=${1:-$root/build/bench}
+cli=$build/cli/sodasumo
+shared=${SODA_SHARED_MODELS:-$root/../shared/models}
+runs=${SODA_BENCH_RUNS:-20}
+out=$build/whole_process
+target_ratio=50
+
+for tool in hyperfine jq; do
+  command -v "$tool" >/dev/null || { echo "$tool is not installed" >&2; exit 1; }
+done
+if [[ ! -x $cli ]]; then
+  echo "no CLI at $cli; build it first: cmake --build $build" >&2
+  exit 1
+fi
+mkdir -p "$out"
+
+# left right java_ms: the 2008 engine, one process per bout, no flips.
+pairs=(
+  "daintywalker carefulslug 66"
+  "climber monster_truck 414"
+  "car treader 2817"
+)
+
+rows=()
+for p in "${pairs[@]}"; do
+  read -r a b java_ms <<<"$p"
+  left=$shared/$a.xml
+  right=$shared/$b.xml
+  for f in "$left" "$right"; do
+    [[ -f $f ]] || { echo "missing $f (set SODA_SHARED_MODELS)" >&2; exit 1; }
+  done
+  name=$a-$b
+  # One untimed run first: a CLI that fails or prints no result must not be timed.
+  "$cli" bout "$left" "$right" --left as-saved --right as-saved --json >"$out/$name.bout.json"
+  jq -e '.frames == 3001' "$out/$name.bout.json" >/dev/null ||
+    { echo "$name: the CLI did not report a 3001-frame bout" >&2; exit 1; }
+  # -N: no intermediate shell, so the figure is the process and nothing else.
+  hyperfine -N --warmup 3 --min-runs "$runs" --export-json "$out/$name.hyperfine.json" \
+    --command-name "$name" \
+    "$cli bout $left $right --left as-saved --right as-saved --json"
+  rows+=("$name $java_ms $(jq -r '.results[0] | "\(.median) \(.mean) \(.stddev) \(.min) \(.max) \(.times | length)"' \
+    "$out/$name.hyperfine.json")")
+done
+
+echo
+printf '%-28s %10s %10s %10s %6s %10s %9s  %s\n' pair median_ms mean_ms stddev_ms runs java_ms speedup "target ${target_ratio}x"
+for r in "${rows[@]}"; do
+  read -r name java_ms median mean stddev _min _max n <<<"$r"
+  awk -v name="$name" -v java="$java_ms" -v med="$median" -v mean="$mean" -v sd="$stddev" -v n="$n" \
+    -v target="$target_ratio" 'BEGIN {
+      ratio = java / (med * 1000)
+      printf "%-28s %10.2f %10.2f %10.2f %6d %10d %8.1fx  %s\n", name, med * 1000, mean * 1000,
+             sd * 1000, n, java, ratio, (ratio >= target ? "met" : "missed")
+    }'
+done

@@ -1,0 +1,43 @@
+# fuzz_model_loader: libFuzzer over soda::load_model and a short bout of what it
+# accepts. Clang only; fuzz/run.sh configures a build, seeds a corpus and runs it.
+#
+# libFuzzer only steers by coverage it can see, so the engine is compiled again
+# here with the fuzzer's instrumentation (soda_common_fuzz, from soda_common's
+# own source list) rather than instrumenting soda_common itself, which would
+# force the sanitizers onto every other target of the same build.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(WARNING "SODA_BUILD_FUZZ needs clang (CXX=clang++); "
+                  "${CMAKE_CXX_COMPILER_ID} found, so fuzz_model_loader is not built")
+  return()
+endif()
+
+set(soda_fuzz_sanitizers address,undefined)
+set(soda_fuzz_compile_flags
+  -fsanitize=${soda_fuzz_sanitizers}
+  -fno-sanitize-recover=undefined  # UB must crash, or libFuzzer never saves the input
+  -fno-omit-frame-pointer)
+
+get_target_property(soda_common_dir soda_common SOURCE_DIR)
+get_target_property(soda_common_sources soda_common SOURCES)
+set(soda_common_fuzz_sources "")
+foreach(src IN LISTS soda_common_sources)
+  cmake_path(ABSOLUTE_PATH src BASE_DIRECTORY "${soda_common_dir}")
+  list(APPEND soda_common_fuzz_sources "${src}")
+endforeach()
+
+add_library(soda_common_fuzz STATIC ${soda_common_fuzz_sources})
+# Same include folders, definitions, options and dependencies as soda_common,
+# whatever common/CMakeLists.txt grows to.
+foreach(prop INCLUDE_DIRECTORIES COMPILE_DEFINITIONS COMPILE_OPTIONS LINK_LIBRARIES
+             INTERFACE_INCLUDE_DIRECTORIES INTERFACE_COMPILE_DEFINITIONS INTERFACE_LINK_LIBRARIES)
+  get_target_property(value soda_common ${prop})
+  if(value)
+    set_property(TARGET soda_common_fuzz PROPERTY ${prop} "${value}")
+  endif()
+endforeach()
+target_compile_options(soda_common_fuzz PRIVATE -fsanitize=fuzzer-no-link ${soda_fuzz_compile_flags})
+
+add_executable(fuzz_model_loader model_loader_fuzzer.cpp)
+target_compile_options(fuzz_model_loader PRIVATE -fsanitize=fuzzer ${soda_fuzz_compile_flags})
+target_link_options(fuzz_model_loader PRIVATE -fsanitize=fuzzer,${soda_fuzz_sanitizers})
+target_link_libraries(fuzz_model_loader PRIVATE soda_common_fuzz soda_warnings)

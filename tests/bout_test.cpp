@@ -76,6 +76,7 @@ struct pinned {
   direction left_dir, right_dir;
   std::uint64_t hash;
   int score;
+  ruleset rules = ruleset::classic;
 };
 
 TEST(Bout, PinnedTrajectoryHashes) {
@@ -87,9 +88,13 @@ TEST(Bout, PinnedTrajectoryHashes) {
       {"roller", "climber", direction::automatic, direction::automatic, 0x07fe2380f2009055, 34},
       {"wheel", "wheel", direction::automatic, direction::automatic, 0xb2e20df3eea5bfce, 40},
       {"vertical_line", "ramp", direction::inverted, direction::as_saved, 0x4b80bbc804245b46, -8},
+      {"roller", "climber", direction::automatic, direction::automatic, 0x27ff30937486416b, -15, ruleset::arena},
+      {"car", "treader", direction::as_saved, direction::as_saved, 0xf6b0b89b83db8b4d, -39, ruleset::arena},
+      {"daintywalker", "daintywalker", direction::automatic, direction::mirrored, 0x1314fe38bb95521e, 0, ruleset::arena},
   };
   for (const auto& p : table) {
     bout_settings s;
+    s.rules = p.rules;
     s.left = p.left_dir;
     s.right = p.right_dir;
     const bout_result r = run_bout(test::shared_model(p.left), test::shared_model(p.right), s);

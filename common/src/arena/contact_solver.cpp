@@ -15,6 +15,17 @@ struct impulse {
 
 double max3(int a, int b, int c) { return static_cast<double>(std::max({a, b, c})); }
 
+// The unit normal of segment a->b towards `side` (+1: left of a->b), or false
+// for a segment of zero length.
+bool normal_towards(int side, point a, point b, double& nx, double& ny) {
+  const double ex = b.x - a.x, ey = b.y - a.y;
+  const double len = std::sqrt(ex * ex + ey * ey);
+  if (len == 0) return false;
+  nx = side * (-ey / len);
+  ny = side * (ex / len);
+  return true;
+}
+
 // Adds the impulses of one pass to the deltas, in the fixed order described in
 // the header, then applies them with `apply`.
 template <class Apply>
@@ -84,12 +95,9 @@ void contact_solver::solve_velocities(classic::body& left, classic::body& right,
       // The link's normal at the moment of contact, towards the mass's side.
       const moving_point a{{links.old_x[s.a], links.old_y[s.a]}, {links.x[s.a], links.y[s.a]}};
       const moving_point b{{links.old_x[s.b], links.old_y[s.b]}, {links.x[s.b], links.y[s.b]}};
-      const point pa = a.at(c.t), pb = b.at(c.t);
-      const double ex = pb.x - pa.x, ey = pb.y - pa.y;
-      const double len = std::sqrt(ex * ex + ey * ey);
       js[k] = {};
-      if (len == 0) continue;
-      const double nx = c.side * (-ey / len), ny = c.side * (ex / len);
+      double nx, ny;
+      if (!normal_towards(c.side, a.at(c.t), b.at(c.t), nx, ny)) continue;
       const double wa = 1.0 - c.s, wb = c.s;
       const double rvx = masses.vx[c.mass] - (wa * links.vx[s.a] + wb * links.vx[s.b]);
       const double rvy = masses.vy[c.mass] - (wa * links.vy[s.a] + wb * links.vy[s.b]);
@@ -129,11 +137,9 @@ void contact_solver::solve_positions(classic::body& left, classic::body& right,
       const contact_point& c = cs[k];
       const classic::link& s = link_at(links, c.link);
       const double ax = links.x[s.a], ay = links.y[s.a], bx = links.x[s.b], by = links.y[s.b];
-      const double ex = bx - ax, ey = by - ay;
-      const double len = std::sqrt(ex * ex + ey * ey);
       js[k] = {};
-      if (len == 0) continue;
-      const double nx = c.side * (-ey / len), ny = c.side * (ex / len);
+      double nx, ny;
+      if (!normal_towards(c.side, {ax, ay}, {bx, by}, nx, ny)) continue;
       const double wa = 1.0 - c.s, wb = c.s;
       const double qx = wa * ax + wb * bx, qy = wa * ay + wb * by;
       const double gap = (masses.x[c.mass] - qx) * nx + (masses.y[c.mass] - qy) * ny - params_.slop;

@@ -369,13 +369,6 @@ std::string replay_error::to_string() const {
   return "byte " + std::to_string(offset) + ": " + message;
 }
 
-bool replay_result::operator==(const replay_result& o) const {
-  const bool same_contact = contact.has_value() == o.contact.has_value() &&
-                            (!contact || (contact->frame == o.contact->frame && contact->x == o.contact->x));
-  return frames == o.frames && score == o.score && result == o.result && same_contact &&
-         trajectory_hash == o.trajectory_hash && tunnelled == o.tunnelled && saturated == o.saturated;
-}
-
 std::size_t replay_header::stride() const {
   return 2 * (static_cast<std::size_t>(left.masses) + static_cast<std::size_t>(right.masses));
 }

@@ -46,6 +46,7 @@ std::string_view to_string(winner w);
 struct first_contact {
   int frame = 0;  // the frame (1-based) of the first hit
   double x = 0;   // its x coordinate
+  bool operator==(const first_contact&) const = default;
 };
 
 struct side_result {

@@ -105,7 +105,7 @@ struct replay_result {
   std::uint64_t trajectory_hash = 0;  // the engine's, over the unquantized doubles
   int tunnelled = 0;                  // crossings left uncorrected (bout_result::tunnelled)
   std::uint64_t saturated = 0;        // values clamped to +-replay_max_abs_quantized (or NaN)
-  bool operator==(const replay_result&) const;  // first_contact has no ==
+  bool operator==(const replay_result&) const = default;
 };
 
 struct keyframe_entry {

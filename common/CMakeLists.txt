@@ -9,6 +9,7 @@ add_library(soda_common STATIC
   src/classic/broad_phase.cpp
   src/classic/simulation.cpp
   src/box_grid.cpp
+  src/pair_cache.cpp
   src/crossing.cpp
   src/swept_pairs.cpp
   src/arena/contact.cpp

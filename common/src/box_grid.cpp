@@ -66,13 +66,6 @@ void box_grid::build(const std::vector<aabb>& boxes, const std::vector<char>& in
   }
 }
 
-bool box_grid::covers(std::size_t i, const aabb& b) const {
-  if (count_ == 0 || i >= ranges_.size()) return false;
-  if (b.min_x < x0_ || b.max_x > x1_ || b.min_y < y0_ || b.max_y > y1_) return false;
-  const cell_range& c = ranges_[i];
-  return column(b.min_x) >= c.c0 && column(b.max_x) <= c.c1 && row(b.min_y) >= c.r0 && row(b.max_y) <= c.r1;
-}
-
 void box_grid::collect(int c0, int c1, int r0, int r1, std::vector<std::uint32_t>& out) {
   ++query_id_;
   for (int r = r0; r <= r1; ++r) {

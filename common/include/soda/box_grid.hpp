@@ -1,7 +1,7 @@
-// A uniform grid over axis-aligned boxes, rebuilt every frame, for finding the
-// boxes near a query. Answers are supersets: every box that overlaps the query
-// region is listed (plus some that only share a cell). Order of the answer is
-// unspecified; callers sort it.
+// A uniform grid over axis-aligned boxes, built by each pair_cache rebuild,
+// for finding the boxes near a query. Answers are supersets: every box that
+// overlaps the query region is listed (plus some that only share a cell).
+// Order of the answer is unspecified; callers sort it.
 //
 // Cells are about the boxes' mean size and at least `min_cell` wide; a scene
 // wider than max_cells cells per axis gets wider cells, so memory is bounded.
@@ -27,10 +27,6 @@ class box_grid {
   void query_right_of(double min_x, double min_y, double max_y, std::vector<std::uint32_t>& out);
 
   bool empty() const { return count_ == 0; }
-
-  // Whether indexed box i, grown to `b`, still lies in the cells it was filed
-  // under (then the grid answers for it as if rebuilt).
-  bool covers(std::size_t i, const aabb& b) const;
 
  private:
   static constexpr int max_cells = 64;

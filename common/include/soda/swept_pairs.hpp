@@ -2,10 +2,14 @@
 // whose path box (start to end of frame) overlaps the box swept by a link of
 // the other model. Conservative: any pair find_crossing can report is listed.
 // Pairs come out ordered by mass index, then link index (springs, then
-// muscles), whatever the internal sort.
+// muscles).
 //
 // Uses a body's old_x/old_y as start-of-frame and x/y as end-of-frame positions.
-// Threading: one instance per simulation.
+// Each call tests the exact box overlap on the links a pair_cache lists for
+// the mass; the cache holds across calls and frames while positions stay near
+// its last rebuild, so the many searches of a frame (contacts, then every
+// failsafe round) share it.
+// Threading: one instance per simulation and direction.
 #pragma once
 
 #include <cstdint>
@@ -13,6 +17,7 @@
 
 #include "soda/box_grid.hpp"
 #include "soda/classic/body.hpp"
+#include "soda/pair_cache.hpp"
 
 namespace soda {
 
@@ -23,24 +28,12 @@ struct mass_link_pair {
 class swept_pairs {
  public:
   // Fills `out` with the candidates of `masses` against the links of `links`.
+  // Each instance must always be given the same two bodies, in this order.
   void find(const classic::body& masses, const classic::body& links, std::vector<mass_link_pair>& out);
 
-  // The same, after positions moved a little since the last find on these
-  // bodies: reuses its grid when every link still fits its cells.
-  void find_again(const classic::body& masses, const classic::body& links,
-                  std::vector<mass_link_pair>& out);
-
  private:
-  bool compute_boxes(const classic::body& masses, const classic::body& links);
-  void query_all(const classic::body& masses, std::vector<mass_link_pair>& out);
-
-  double links_min_ = 0, links_max_ = 0;
-  bool built_ = false;  // the grid matches the last find's bodies
-  static constexpr std::size_t max_overflow = 16;
-  std::vector<std::uint32_t> overflow_;  // links outside their grid cells
-  std::vector<aabb> link_boxes_;
-  box_grid grid_;
-  std::vector<std::uint32_t> scratch_;
+  pair_cache cache_;
+  std::vector<aabb> link_boxes_;  // current; only listed links' are up to date
 };
 
 // The end points of link i of `b` (springs first, then muscles).
@@ -50,8 +43,7 @@ inline const classic::link& link_at(const classic::body& b, std::size_t i) {
 
 // How many masses of `masses` passed through a link of `links` during the
 // frame and ended it on the far side (start: old_x/old_y, end: x/y).
-// find_again() when `again`.
 int count_tunnelled(const classic::body& masses, const classic::body& links, swept_pairs& pairs,
-                    std::vector<mass_link_pair>& scratch, bool again = false);
+                    std::vector<mass_link_pair>& scratch);
 
 }  // namespace soda

@@ -5,12 +5,9 @@
 namespace soda::arena {
 
 void find_contacts(const classic::body& masses, const classic::body& links, swept_pairs& pairs,
-                   std::vector<mass_link_pair>& scratch, std::vector<contact_point>& out, bool again) {
+                   std::vector<mass_link_pair>& scratch, std::vector<contact_point>& out) {
   out.clear();
-  if (again)
-    pairs.find_again(masses, links, scratch);
-  else
-    pairs.find(masses, links, scratch);
+  pairs.find(masses, links, scratch);
   for (const auto& c : scratch) {
     const classic::link& s = link_at(links, c.link);
     const moving_point p{{masses.old_x[c.mass], masses.old_y[c.mass]}, {masses.x[c.mass], masses.y[c.mass]}};

@@ -26,8 +26,8 @@ failsafe::outcome failsafe::resolve(classic::body& left, classic::body& right, s
   int reverted_count = 0;
   reverted_.assign(n, 0);
   for (;;) {
-    find_contacts(left, right, left_pairs, scratch_, lc_, true);
-    find_contacts(right, left, right_pairs, scratch_, rc_, true);
+    find_contacts(left, right, left_pairs, scratch_, lc_);
+    find_contacts(right, left, right_pairs, scratch_, rc_);
     if (lc_.empty() && rc_.empty()) return {reverted_count, 0};
 
     parent_.resize(n);

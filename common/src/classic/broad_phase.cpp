@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 namespace soda::classic {
 
@@ -39,36 +40,32 @@ void broad_phase::prepare(mass_side side, const body& masses, const mass_boxes& 
   if (!usable_) return;
   const std::size_t n_springs = links.springs.size();
   const std::size_t n = n_springs + links.muscles.size();
+  if (cache_.update(masses, links, side == mass_side::left ? pair_reach::bounded : pair_reach::unbounded_right)) {
+    const auto listed = cache_.listed();
+    const auto axis = cache_.maybe_axis_aligned();
+    watched_.clear();
+    std::set_union(listed.begin(), listed.end(), axis.begin(), axis.end(), std::back_inserter(watched_));
+  }
+  // Other links are in no list and cannot be special until the next rebuild:
+  // their boxes and flags are never read.
   boxes_.resize(n);
-  special_.assign(n, 0);
-  in_grid_.assign(n, 0);
+  special_.resize(n);
   specials_.clear();
-  // Only links that some mass of the other model could pass go into the grid:
-  // those near the masses' extent (and, for right masses, anywhere right of
-  // its left edge, for the parity ray). Usually a small part of the model.
-  const aabb& e = mass_box.extent;
-  for (std::size_t i = 0; i < n; ++i) {
+  for (const std::uint32_t i : watched_) {
     const link& s = i < n_springs ? links.springs[i] : links.muscles[i - n_springs];
     const aabb& pa = link_box.box[s.a];
     const aabb& pb = link_box.box[s.b];
-    aabb& b = boxes_[i];
-    b = {std::min(pa.min_x, pb.min_x), std::max(pa.max_x, pb.max_x), std::min(pa.min_y, pb.min_y),
-         std::max(pa.max_y, pb.max_y)};
+    boxes_[i] = {std::min(pa.min_x, pb.min_x), std::max(pa.max_x, pb.max_x), std::min(pa.min_y, pb.min_y),
+                 std::max(pa.max_y, pb.max_y)};
     // Any mix of reverted and unreverted ends may be live when the pair is
     // tested, so a link "may be" vertical or horizontal if any mix is.
     const double ax0 = links.x[s.a], ax1 = links.old_x[s.a], bx0 = links.x[s.b], bx1 = links.old_x[s.b];
     const double ay0 = links.y[s.a], ay1 = links.old_y[s.a], by0 = links.y[s.b], by1 = links.old_y[s.b];
     const bool maybe_vertical = ax0 == bx0 || ax0 == bx1 || ax1 == bx0 || ax1 == bx1;
     const bool maybe_horizontal = ay0 == by0 || ay0 == by1 || ay1 == by0 || ay1 == by1;
-    if (maybe_vertical || maybe_horizontal) {
-      special_[i] = 1;
-      specials_.push_back(static_cast<std::uint32_t>(i));
-      continue;
-    }
-    const bool y_overlap = b.min_y <= e.max_y && b.max_y >= e.min_y;
-    in_grid_[i] = y_overlap && b.max_x >= e.min_x && (side != mass_side::left || b.min_x <= e.max_x);
+    special_[i] = maybe_vertical || maybe_horizontal;
+    if (special_[i]) specials_.push_back(i);
   }
-  grid_.build(boxes_, in_grid_);
 }
 
 // The conditions of docs/classic-rules.md, "The broad phase is exact".
@@ -97,34 +94,33 @@ std::span<const std::uint32_t> broad_phase::candidates(std::size_t m) {
   const aabb& mb = masses_->box[m];
   const double mx0 = mb.min_x, mx1 = mb.max_x, my0 = mb.min_y, my1 = mb.max_y;
   out_.clear();
-  // General links can only pass where their box shares the mass's rows: next
-  // to the mass (left masses), or anywhere right of it (right masses: the
-  // 2008 parity ray points to +x).
-  if (side_ == mass_side::left)
-    grid_.query({mx0, mx1, my0, my1}, out_);
-  else
-    grid_.query_right_of(mx0, my0, my1, out_);
-  out_.insert(out_.end(), specials_.begin(), specials_.end());
-  std::size_t kept = 0;
-  for (const std::uint32_t i : out_)
-    if (passes(i, mx0, mx1, my0, my1)) out_[kept++] = i;
-  out_.resize(kept);
-  std::sort(out_.begin(), out_.end());
+  // Specials are skipped here and tested below, whatever the cache holds:
+  // their conditions are not bounded by boxes.
+  for (const std::uint32_t i : cache_.links_of(m))
+    if (!special_[i] && passes(i, mx0, mx1, my0, my1)) out_.push_back(i);
+  out_specials_.clear();
+  for (const std::uint32_t i : specials_)
+    if (passes(i, mx0, mx1, my0, my1)) out_specials_.push_back(i);
+  if (out_specials_.empty()) return out_;
+  const std::size_t general = out_.size();
+  out_.resize(general + out_specials_.size());
+  // Merge from the back, in place: both parts are in index order and disjoint.
+  std::size_t a = general, b = out_specials_.size(), k = out_.size();
+  while (b > 0) out_[--k] = (a > 0 && out_[a - 1] > out_specials_[b - 1]) ? out_[--a] : out_specials_[--b];
   return out_;
 }
 
 std::span<const std::uint32_t> broad_phase::swept_candidates(std::size_t m) {
   const aabb& path = masses_->box[m];
-  out_.clear();
-  grid_.query(path, out_);
-  out_.insert(out_.end(), specials_.begin(), specials_.end());
-  std::size_t kept = 0;
-  for (const std::uint32_t i : out_) {
+  const auto overlaps = [&](std::uint32_t i) {
     const aabb& b = boxes_[i];
-    if (b.max_x >= path.min_x && b.min_x <= path.max_x && b.max_y >= path.min_y && b.min_y <= path.max_y)
-      out_[kept++] = i;
-  }
-  out_.resize(kept);
+    return b.max_x >= path.min_x && b.min_x <= path.max_x && b.max_y >= path.min_y && b.min_y <= path.max_y;
+  };
+  out_.clear();
+  for (const std::uint32_t i : cache_.links_of(m))
+    if (!special_[i] && overlaps(i)) out_.push_back(i);
+  for (const std::uint32_t i : specials_)
+    if (overlaps(i)) out_.push_back(i);
   return out_;
 }
 

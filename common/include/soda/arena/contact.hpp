@@ -21,8 +21,7 @@ struct contact_point {
 };
 
 // Contacts of `masses` against the links of `links`, ordered by mass, then link.
-// `again`: positions moved a little since the last call with these pairs.
 void find_contacts(const classic::body& masses, const classic::body& links, swept_pairs& pairs,
-                   std::vector<mass_link_pair>& scratch, std::vector<contact_point>& out, bool again = false);
+                   std::vector<mass_link_pair>& scratch, std::vector<contact_point>& out);
 
 }  // namespace soda::arena

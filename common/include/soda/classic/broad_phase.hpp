@@ -6,10 +6,12 @@
 // coordinate it can read stays one of {current, old} per axis. Each link's box
 // therefore covers both ends at both times, and each mass's box its two
 // positions. A pair is dropped only when no hit case of the 2008 test can fire
-// for any position in those boxes (derivation in docs/classic-broad-phase.md).
-// Links that may be vertical or horizontal (rare) are tested for every mass;
-// the others sit in a grid, queried around the mass (left masses) or along its
-// rows to the right (right masses, whose 2008 parity ray points to +x).
+// for any position in those boxes (derivation in docs/classic-rules.md, "The
+// broad phase is exact"). Links that may be vertical or horizontal (rare) are
+// tested for every mass; for the others, the conditions are box overlap (left
+// masses) or y overlap with the link reaching the mass's left edge (right
+// masses, whose 2008 parity ray points to +x), so a pair_cache, kept across
+// frames, lists every link that can pass and each frame re-tests just those.
 // Candidates come out in the all-pairs loop's order (springs, then muscles, by
 // index), so the narrow phase produces the same events in the same order.
 // Frames with a coordinate near the 2008 sentinels (|v| > 9000) or a NaN are
@@ -25,6 +27,7 @@
 #include "soda/box_grid.hpp"
 #include "soda/classic/body.hpp"
 #include "soda/classic/detection.hpp"
+#include "soda/pair_cache.hpp"
 
 namespace soda::classic {
 
@@ -64,8 +67,9 @@ class broad_phase {
   std::vector<aabb> boxes_;
   std::vector<char> special_;  // may be vertical or horizontal: tested for every mass
   std::vector<std::uint32_t> specials_;
-  std::vector<char> in_grid_;
-  box_grid grid_;              // the other links near the masses
+  std::vector<std::uint32_t> watched_;  // the only links read: listed or maybe special
+  std::vector<std::uint32_t> out_specials_;
+  pair_cache cache_;           // the other links near each mass
   std::vector<std::uint32_t> out_;
 };
 

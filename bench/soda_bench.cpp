@@ -162,6 +162,24 @@ void bm_bout(benchmark::State& state, const loaded* l, const loaded* r, bool bro
                                                   benchmark::Counter::kIsIterationInvariantRate);
 }
 
+// The arena rules on the same pair and settings, for the arena/classic cost
+// ratio (docs/arena-rules.md): compare with the broad_phase line of the pair.
+void bm_arena_bout(benchmark::State& state, const loaded* l, const loaded* r) {
+  for (const loaded* m : {l, r})
+    if (!m->model) {
+      state.SkipWithError(m->error.c_str());
+      return;
+    }
+  soda::bout_settings settings = no_flips(true);
+  settings.rules = soda::ruleset::arena;
+  for (auto _ : state) {
+    const soda::bout_result result = soda::run_bout(*l->model, *r->model, settings);
+    benchmark::DoNotOptimize(result.trajectory_hash);
+  }
+  state.counters["frames/s"] = benchmark::Counter(soda::frames_for(bout_seconds),
+                                                  benchmark::Counter::kIsIterationInvariantRate);
+}
+
 void register_bout(const std::string& group, const fs::path& a, const fs::path& b) {
   const loaded* l = &load(a);
   const loaded* r = &load(b);
@@ -170,6 +188,8 @@ void register_bout(const std::string& group, const fs::path& a, const fs::path& 
     benchmark::RegisterBenchmark((group + "/" + pair + (broad ? "/broad_phase" : "/all_pairs")).c_str(),
                                  bm_bout, l, r, broad)
         ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark((group + "/" + pair + "/arena").c_str(), bm_arena_bout, l, r)
+      ->Unit(benchmark::kMillisecond);
 }
 
 void register_shared(const fs::path& dir) {

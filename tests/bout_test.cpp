@@ -88,9 +88,9 @@ TEST(Bout, PinnedTrajectoryHashes) {
       {"roller", "climber", direction::automatic, direction::automatic, 0x07fe2380f2009055, 34},
       {"wheel", "wheel", direction::automatic, direction::automatic, 0xb2e20df3eea5bfce, 40},
       {"vertical_line", "ramp", direction::inverted, direction::as_saved, 0x4b80bbc804245b46, -8},
-      {"roller", "climber", direction::automatic, direction::automatic, 0x27ff30937486416b, -15, ruleset::arena},
-      {"car", "treader", direction::as_saved, direction::as_saved, 0xf6b0b89b83db8b4d, -39, ruleset::arena},
-      {"daintywalker", "daintywalker", direction::automatic, direction::mirrored, 0x1314fe38bb95521e, 0, ruleset::arena},
+      {"roller", "climber", direction::automatic, direction::automatic, 0x2e43642709ce945a, -17, ruleset::arena},
+      {"car", "treader", direction::as_saved, direction::as_saved, 0x5b2b3a9bbed0b311, -93, ruleset::arena},
+      {"daintywalker", "daintywalker", direction::automatic, direction::mirrored, 0x00e74b5036eaf323, 0, ruleset::arena},
   };
   for (const auto& p : table) {
     bout_settings s;

@@ -13,11 +13,8 @@ double cross_at(const moving_point& p, const moving_point& a, const moving_point
 
 }  // namespace
 
-std::optional<crossing> find_crossing(const moving_point& p, const moving_point& a,
-                                      const moving_point& b) {
-  const int before = side_of(p.from, a.from, b.from);
-  const int after = side_of(p.to, a.to, b.to);
-  if (before == 0 || before != -after) return std::nullopt;
+std::optional<crossing> locate_crossing(const moving_point& p, const moving_point& a, const moving_point& b,
+                                        int before) {
   // Bisection on the sign, oriented so that `lo` keeps the starting side.
   double lo = 0, hi = 1;
   for (int i = 0; i < bisection_steps; ++i) {

@@ -37,7 +37,18 @@ struct crossing {
   int side_before;  // side_of at the start of the frame (+1 or -1)
 };
 
-std::optional<crossing> find_crossing(const moving_point& p, const moving_point& a,
-                                      const moving_point& b);
+// When and where, given that p changed sides (before == -after != 0).
+std::optional<crossing> locate_crossing(const moving_point& p, const moving_point& a, const moving_point& b,
+                                        int before);
+
+// Most candidate pairs never change sides: that test is inline.
+inline std::optional<crossing> find_crossing(const moving_point& p, const moving_point& a,
+                                             const moving_point& b) {
+  const int before = side_of(p.from, a.from, b.from);
+  if (before == 0) return std::nullopt;
+  const int after = side_of(p.to, a.to, b.to);
+  if (before != -after) return std::nullopt;
+  return locate_crossing(p, a, b, before);
+}
 
 }  // namespace soda

@@ -5,11 +5,13 @@
 namespace soda::arena {
 
 void find_contacts(const classic::body& masses, const classic::body& links, swept_pairs& pairs,
-                   std::vector<mass_link_pair>& scratch, std::vector<contact_point>& out) {
+                   std::vector<mass_link_pair>& scratch, std::vector<contact_point>& out,
+                   const std::vector<char>* mass_changed, const std::vector<char>* link_changed) {
   out.clear();
   pairs.find(masses, links, scratch);
   for (const auto& c : scratch) {
     const classic::link& s = link_at(links, c.link);
+    if (mass_changed && !(*mass_changed)[c.mass] && !(*link_changed)[s.a] && !(*link_changed)[s.b]) continue;
     const moving_point p{{masses.old_x[c.mass], masses.old_y[c.mass]}, {masses.x[c.mass], masses.y[c.mass]}};
     const moving_point a{{links.old_x[s.a], links.old_y[s.a]}, {links.x[s.a], links.y[s.a]}};
     const moving_point b{{links.old_x[s.b], links.old_y[s.b]}, {links.x[s.b], links.y[s.b]}};

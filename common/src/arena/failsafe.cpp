@@ -20,14 +20,15 @@ void unite(std::vector<int>& parent, int a, int b) {
 }  // namespace
 
 failsafe::outcome failsafe::resolve(classic::body& left, classic::body& right, swept_pairs& left_pairs,
-                                    swept_pairs& right_pairs) {
+                                    swept_pairs& right_pairs, std::vector<char>& left_changed,
+                                    std::vector<char>& right_changed) {
   const int nl = static_cast<int>(left.size());
   const int n = nl + static_cast<int>(right.size());
   int reverted_count = 0;
   reverted_.assign(n, 0);
   for (;;) {
-    find_contacts(left, right, left_pairs, scratch_, lc_);
-    find_contacts(right, left, right_pairs, scratch_, rc_);
+    find_contacts(left, right, left_pairs, scratch_, lc_, &left_changed, &right_changed);
+    find_contacts(right, left, right_pairs, scratch_, rc_, &right_changed, &left_changed);
     if (lc_.empty() && rc_.empty()) return {reverted_count, 0};
 
     parent_.resize(n);
@@ -52,6 +53,7 @@ failsafe::outcome failsafe::resolve(classic::body& left, classic::body& right, s
       const std::size_t k = static_cast<std::size_t>(i < nl ? i : i - nl);
       b.x[k] = b.old_x[k];
       b.y[k] = b.old_y[k];
+      (i < nl ? left_changed : right_changed)[k] = 1;
       if (!reverted_[i]) ++newly;
       reverted_[i] = 1;
     }

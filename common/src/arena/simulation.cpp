@@ -88,13 +88,33 @@ void simulation::collide() {
     for (const contact_point& c : rc_) rsum += contact_x(right_, c);
     contact_.on_hit(frame_, (lsum + rsum) / static_cast<double>(lc_.size() + rc_.size()));
   }
+  left_before_x_ = left_.x, left_before_y_ = left_.y;
+  right_before_x_ = right_.x, right_before_y_ = right_.y;
   solver_.solve_velocities(left_, right_, lc_, rc_);
   solver_.solve_positions(left_, right_, lc_, rc_);
   for (classic::body* b : {&left_, &right_})
     for (double& y : b->y) y = std::max(y, classic::ground_height);
-  // The failsafe ends on a full search that found no crossing: that search is
-  // the tunnelling count (tests recount it independently on all pairs).
-  const failsafe::outcome f = failsafe_.resolve(left_, right_, left_pairs_, right_pairs_);
+  // Masses the solve moved, and those of every contact: the only pairs whose
+  // crossing status can differ from the search above.
+  auto changed = [](const classic::body& b, const std::vector<double>& x, const std::vector<double>& y,
+                    std::vector<char>& out) {
+    out.resize(b.size());
+    for (std::size_t i = 0; i < b.size(); ++i) out[i] = b.x[i] != x[i] || b.y[i] != y[i];
+  };
+  changed(left_, left_before_x_, left_before_y_, left_changed_);
+  changed(right_, right_before_x_, right_before_y_, right_changed_);
+  for (const contact_point& c : lc_) {
+    const classic::link& s = link_at(right_, c.link);
+    left_changed_[c.mass] = right_changed_[s.a] = right_changed_[s.b] = 1;
+  }
+  for (const contact_point& c : rc_) {
+    const classic::link& s = link_at(left_, c.link);
+    right_changed_[c.mass] = left_changed_[s.a] = left_changed_[s.b] = 1;
+  }
+  // The failsafe ends on a search that found no crossing: that search is the
+  // tunnelling count (tests recount it independently on all pairs).
+  const failsafe::outcome f =
+      failsafe_.resolve(left_, right_, left_pairs_, right_pairs_, left_changed_, right_changed_);
   failsafe_reverts_ += f.reverted;
   tunnelled_ += f.remaining;
 }

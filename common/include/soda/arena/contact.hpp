@@ -21,7 +21,12 @@ struct contact_point {
 };
 
 // Contacts of `masses` against the links of `links`, ordered by mass, then link.
+// With `mass_changed` and `link_changed` (flags per mass of each body), only
+// pairs in which one of the three masses is flagged are tested: the others are
+// known from an earlier search of the same frame.
 void find_contacts(const classic::body& masses, const classic::body& links, swept_pairs& pairs,
-                   std::vector<mass_link_pair>& scratch, std::vector<contact_point>& out);
+                   std::vector<mass_link_pair>& scratch, std::vector<contact_point>& out,
+                   const std::vector<char>* mass_changed = nullptr,
+                   const std::vector<char>* link_changed = nullptr);
 
 }  // namespace soda::arena

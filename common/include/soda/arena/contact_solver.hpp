@@ -24,7 +24,12 @@ namespace soda::arena {
 struct contact_params {
   double restitution = 0.2;  // normal speed kept after a hit
   double friction = 0.5;     // Coulomb coefficient, tangential impulse <= friction * normal
-  double slop = 0.01;        // px left between a mass and a link after correction
+  // px left between a mass and a link after correction. Thinner, and
+  // corrections land so close to the line that the next ones push masses back
+  // across it (car vs treader needs the failsafe 1.8x as often at 0.01 px);
+  // thicker, and resting contacts re-cross every frame (climber vs
+  // monster_truck: 4.6x as often at 0.1 px). Measured in docs/arena-rules.md.
+  double slop = 0.03;
   int velocity_iterations = 4;
   int position_iterations = 8;
 };

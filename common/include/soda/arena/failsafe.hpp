@@ -19,9 +19,12 @@ class failsafe {
     int reverted = 0;   // masses put back
     int remaining = 0;  // crossings left by the final search (0 unless a round could revert nothing)
   };
-  // `left_pairs` and `right_pairs` last searched these bodies this frame
-  // (their grids are reused).
-  outcome resolve(classic::body& left, classic::body& right, swept_pairs& left_pairs, swept_pairs& right_pairs);
+  // `left_pairs` and `right_pairs` last searched these bodies this frame.
+  // `left_changed`/`right_changed` flag the masses moved since that search
+  // (and those of its contacts): only pairs with a flagged mass can have
+  // changed, so only those are searched again.
+  outcome resolve(classic::body& left, classic::body& right, swept_pairs& left_pairs, swept_pairs& right_pairs,
+                  std::vector<char>& left_changed, std::vector<char>& right_changed);
 
  private:
   std::vector<mass_link_pair> scratch_;

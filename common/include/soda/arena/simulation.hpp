@@ -59,6 +59,8 @@ class simulation {
   swept_pairs left_pairs_, right_pairs_;
   std::vector<mass_link_pair> scratch_;
   std::vector<contact_point> lc_, rc_;
+  std::vector<double> left_before_x_, left_before_y_, right_before_x_, right_before_y_;
+  std::vector<char> left_changed_, right_changed_;
 };
 
 // The model reflected in the line x = 0 (masses, nodes and initial velocities).

@@ -82,8 +82,14 @@ void contact_solver::count(const classic::body& left, const classic::body& right
   add(rc, left, right_count_, left_count_);
 }
 
-void contact_solver::solve_velocities(classic::body& left, classic::body& right,
-                                      const std::vector<contact_point>& lc, const std::vector<contact_point>& rc) {
+// Jacobi iterations: every contact's impulse from the same state, then all of
+// them distributed at once. `impulse_of(c, s, masses, links, w)` gives the
+// impulse of contact c (link s), weighted by w = 1/(largest contact count of
+// its three masses); `apply` adds the summed deltas to a body.
+template <class ImpulseOf, class Apply>
+void contact_solver::iterate(classic::body& left, classic::body& right, const std::vector<contact_point>& lc,
+                             const std::vector<contact_point>& rc, int iterations, ImpulseOf impulse_of,
+                             Apply apply) {
   count(left, right, lc, rc);
   std::vector<impulse> jl(lc.size()), jr(rc.size());
   auto compute = [&](const std::vector<contact_point>& cs, const classic::body& masses, const classic::body& links,
@@ -92,26 +98,38 @@ void contact_solver::solve_velocities(classic::body& left, classic::body& right,
     for (std::size_t k = 0; k < cs.size(); ++k) {
       const contact_point& c = cs[k];
       const classic::link& s = link_at(links, c.link);
-      // The link's normal at the moment of contact, towards the mass's side.
-      const moving_point a{{links.old_x[s.a], links.old_y[s.a]}, {links.x[s.a], links.y[s.a]}};
-      const moving_point b{{links.old_x[s.b], links.old_y[s.b]}, {links.x[s.b], links.y[s.b]}};
-      js[k] = {};
-      double nx, ny;
-      if (!normal_towards(c.side, a.at(c.t), b.at(c.t), nx, ny)) continue;
-      const double wa = 1.0 - c.s, wb = c.s;
-      const double rvx = masses.vx[c.mass] - (wa * links.vx[s.a] + wb * links.vx[s.b]);
-      const double rvy = masses.vy[c.mass] - (wa * links.vy[s.a] + wb * links.vy[s.b]);
-      const double vn = rvx * nx + rvy * ny;
-      if (vn >= 0) continue;  // already separating
-      const double d = 1.0 + wa * wa + wb * wb;
-      const double jn = -(1.0 + params_.restitution) * vn / d;
-      const double tx = ny, ty = -nx;
-      const double vt = rvx * tx + rvy * ty;
-      const double limit = params_.friction * jn;
-      const double jt = std::clamp(-vt / d, -limit, limit);
       const double w = 1.0 / max3(mass_count[c.mass], link_count[s.a], link_count[s.b]);
-      js[k] = {w * (jn * nx + jt * tx), w * (jn * ny + jt * ty)};
+      js[k] = impulse_of(c, s, masses, links, w);
     }
+  };
+  for (int it = 0; it < iterations; ++it) {
+    compute(lc, left, right, left_count_, right_count_, jl);
+    compute(rc, right, left, right_count_, left_count_, jr);
+    distribute(left, right, lc, rc, jl, jr, left_dx_, left_dy_, right_dx_, right_dy_, apply);
+  }
+}
+
+void contact_solver::solve_velocities(classic::body& left, classic::body& right,
+                                      const std::vector<contact_point>& lc, const std::vector<contact_point>& rc) {
+  auto impulse_of = [this](const contact_point& c, const classic::link& s, const classic::body& masses,
+                           const classic::body& links, double w) -> impulse {
+    // The link's normal at the moment of contact, towards the mass's side.
+    const moving_point a{{links.old_x[s.a], links.old_y[s.a]}, {links.x[s.a], links.y[s.a]}};
+    const moving_point b{{links.old_x[s.b], links.old_y[s.b]}, {links.x[s.b], links.y[s.b]}};
+    double nx, ny;
+    if (!normal_towards(c.side, a.at(c.t), b.at(c.t), nx, ny)) return {};
+    const double wa = 1.0 - c.s, wb = c.s;
+    const double rvx = masses.vx[c.mass] - (wa * links.vx[s.a] + wb * links.vx[s.b]);
+    const double rvy = masses.vy[c.mass] - (wa * links.vy[s.a] + wb * links.vy[s.b]);
+    const double vn = rvx * nx + rvy * ny;
+    if (vn >= 0) return {};  // already separating
+    const double d = 1.0 + wa * wa + wb * wb;
+    const double jn = -(1.0 + params_.restitution) * vn / d;
+    const double tx = ny, ty = -nx;
+    const double vt = rvx * tx + rvy * ty;
+    const double limit = params_.friction * jn;
+    const double jt = std::clamp(-vt / d, -limit, limit);
+    return {w * (jn * nx + jt * tx), w * (jn * ny + jt * ty)};
   };
   auto add_velocity = [](classic::body& b, const std::vector<double>& dx, const std::vector<double>& dy) {
     for (std::size_t i = 0; i < b.size(); ++i) {
@@ -119,36 +137,23 @@ void contact_solver::solve_velocities(classic::body& left, classic::body& right,
       b.vy[i] += dy[i];
     }
   };
-  for (int it = 0; it < params_.velocity_iterations; ++it) {
-    compute(lc, left, right, left_count_, right_count_, jl);
-    compute(rc, right, left, right_count_, left_count_, jr);
-    distribute(left, right, lc, rc, jl, jr, left_dx_, left_dy_, right_dx_, right_dy_, add_velocity);
-  }
+  iterate(left, right, lc, rc, params_.velocity_iterations, impulse_of, add_velocity);
 }
 
 void contact_solver::solve_positions(classic::body& left, classic::body& right,
                                      const std::vector<contact_point>& lc, const std::vector<contact_point>& rc) {
-  count(left, right, lc, rc);
-  std::vector<impulse> jl(lc.size()), jr(rc.size());
-  auto compute = [&](const std::vector<contact_point>& cs, const classic::body& masses, const classic::body& links,
-                     const std::vector<int>& mass_count, const std::vector<int>& link_count,
-                     std::vector<impulse>& js) {
-    for (std::size_t k = 0; k < cs.size(); ++k) {
-      const contact_point& c = cs[k];
-      const classic::link& s = link_at(links, c.link);
-      const double ax = links.x[s.a], ay = links.y[s.a], bx = links.x[s.b], by = links.y[s.b];
-      js[k] = {};
-      double nx, ny;
-      if (!normal_towards(c.side, {ax, ay}, {bx, by}, nx, ny)) continue;
-      const double wa = 1.0 - c.s, wb = c.s;
-      const double qx = wa * ax + wb * bx, qy = wa * ay + wb * by;
-      const double gap = (masses.x[c.mass] - qx) * nx + (masses.y[c.mass] - qy) * ny - params_.slop;
-      if (gap >= 0) continue;
-      const double d = 1.0 + wa * wa + wb * wb;
-      const double w = 1.0 / max3(mass_count[c.mass], link_count[s.a], link_count[s.b]);
-      const double lambda = -gap / d * w;
-      js[k] = {lambda * nx, lambda * ny};
-    }
+  auto impulse_of = [this](const contact_point& c, const classic::link& s, const classic::body& masses,
+                           const classic::body& links, double w) -> impulse {
+    const double ax = links.x[s.a], ay = links.y[s.a], bx = links.x[s.b], by = links.y[s.b];
+    double nx, ny;
+    if (!normal_towards(c.side, {ax, ay}, {bx, by}, nx, ny)) return {};
+    const double wa = 1.0 - c.s, wb = c.s;
+    const double qx = wa * ax + wb * bx, qy = wa * ay + wb * by;
+    const double gap = (masses.x[c.mass] - qx) * nx + (masses.y[c.mass] - qy) * ny - params_.slop;
+    if (gap >= 0) return {};
+    const double d = 1.0 + wa * wa + wb * wb;
+    const double lambda = -gap / d * w;
+    return {lambda * nx, lambda * ny};
   };
   auto add_position = [](classic::body& b, const std::vector<double>& dx, const std::vector<double>& dy) {
     for (std::size_t i = 0; i < b.size(); ++i) {
@@ -156,11 +161,7 @@ void contact_solver::solve_positions(classic::body& left, classic::body& right,
       b.y[i] += dy[i];
     }
   };
-  for (int it = 0; it < params_.position_iterations; ++it) {
-    compute(lc, left, right, left_count_, right_count_, jl);
-    compute(rc, right, left, right_count_, left_count_, jr);
-    distribute(left, right, lc, rc, jl, jr, left_dx_, left_dy_, right_dx_, right_dy_, add_position);
-  }
+  iterate(left, right, lc, rc, params_.position_iterations, impulse_of, add_position);
 }
 
 }  // namespace soda::arena

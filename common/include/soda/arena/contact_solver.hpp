@@ -47,6 +47,9 @@ class contact_solver {
   const contact_params& params() const { return params_; }
 
  private:
+  template <class ImpulseOf, class Apply>
+  void iterate(classic::body& left, classic::body& right, const std::vector<contact_point>& lc,
+               const std::vector<contact_point>& rc, int iterations, ImpulseOf impulse_of, Apply apply);
   void count(const classic::body& left, const classic::body& right, const std::vector<contact_point>& lc,
              const std::vector<contact_point>& rc);
 

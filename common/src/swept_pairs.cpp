@@ -2,7 +2,6 @@
 
 #include <algorithm>
 
-#include "soda/crossing.hpp"
 
 namespace soda {
 
@@ -46,20 +45,6 @@ void swept_pairs::find(const classic::body& masses, const classic::body& links,
         out.push_back({static_cast<std::uint32_t>(m), i});
     }
   }
-}
-
-int count_tunnelled(const classic::body& masses, const classic::body& links, swept_pairs& pairs,
-                    std::vector<mass_link_pair>& scratch) {
-  pairs.find(masses, links, scratch);
-  int n = 0;
-  for (const auto& c : scratch) {
-    const classic::link& s = link_at(links, c.link);
-    const moving_point p{{masses.old_x[c.mass], masses.old_y[c.mass]}, {masses.x[c.mass], masses.y[c.mass]}};
-    const moving_point a{{links.old_x[s.a], links.old_y[s.a]}, {links.x[s.a], links.y[s.a]}};
-    const moving_point b{{links.old_x[s.b], links.old_y[s.b]}, {links.x[s.b], links.y[s.b]}};
-    n += find_crossing(p, a, b).has_value();
-  }
-  return n;
 }
 
 }  // namespace soda

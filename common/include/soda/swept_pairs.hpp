@@ -17,6 +17,7 @@
 
 #include "soda/box_grid.hpp"
 #include "soda/classic/body.hpp"
+#include "soda/crossing.hpp"
 #include "soda/pair_cache.hpp"
 
 namespace soda {
@@ -41,9 +42,9 @@ inline const classic::link& link_at(const classic::body& b, std::size_t i) {
   return i < b.springs.size() ? b.springs[i] : b.muscles[i - b.springs.size()];
 }
 
-// How many masses of `masses` passed through a link of `links` during the
-// frame and ended it on the far side (start: old_x/old_y, end: x/y).
-int count_tunnelled(const classic::body& masses, const classic::body& links, swept_pairs& pairs,
-                    std::vector<mass_link_pair>& scratch);
+// Mass i's straight path over the frame: from old_x/old_y to x/y.
+inline moving_point path_of(const classic::body& b, std::size_t i) {
+  return {{b.old_x[i], b.old_y[i]}, {b.x[i], b.y[i]}};
+}
 
 }  // namespace soda

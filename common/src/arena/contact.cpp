@@ -12,9 +12,9 @@ void find_contacts(const classic::body& masses, const classic::body& links, swep
   for (const auto& c : scratch) {
     const classic::link& s = link_at(links, c.link);
     if (mass_changed && !(*mass_changed)[c.mass] && !(*link_changed)[s.a] && !(*link_changed)[s.b]) continue;
-    const moving_point p{{masses.old_x[c.mass], masses.old_y[c.mass]}, {masses.x[c.mass], masses.y[c.mass]}};
-    const moving_point a{{links.old_x[s.a], links.old_y[s.a]}, {links.x[s.a], links.y[s.a]}};
-    const moving_point b{{links.old_x[s.b], links.old_y[s.b]}, {links.x[s.b], links.y[s.b]}};
+    const moving_point p = path_of(masses, c.mass);
+    const moving_point a = path_of(links, s.a);
+    const moving_point b = path_of(links, s.b);
     if (const auto x = find_crossing(p, a, b)) out.push_back({c.mass, c.link, x->t, x->s, x->side_before});
   }
 }

@@ -114,8 +114,8 @@ void contact_solver::solve_velocities(classic::body& left, classic::body& right,
   auto impulse_of = [this](const contact_point& c, const classic::link& s, const classic::body& masses,
                            const classic::body& links, double w) -> impulse {
     // The link's normal at the moment of contact, towards the mass's side.
-    const moving_point a{{links.old_x[s.a], links.old_y[s.a]}, {links.x[s.a], links.y[s.a]}};
-    const moving_point b{{links.old_x[s.b], links.old_y[s.b]}, {links.x[s.b], links.y[s.b]}};
+    const moving_point a = path_of(links, s.a);
+    const moving_point b = path_of(links, s.b);
     double nx, ny;
     if (!normal_towards(c.side, a.at(c.t), b.at(c.t), nx, ny)) return {};
     const double wa = 1.0 - c.s, wb = c.s;

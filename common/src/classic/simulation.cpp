@@ -83,9 +83,9 @@ void simulation::count_tunnelling() {
     int n = 0;
     auto test = [&](std::size_t m, std::size_t i) {
       const link& s = link_at(links, i);
-      const moving_point p{{masses.old_x[m], masses.old_y[m]}, {masses.x[m], masses.y[m]}};
-      const moving_point a{{links.old_x[s.a], links.old_y[s.a]}, {links.x[s.a], links.y[s.a]}};
-      const moving_point b{{links.old_x[s.b], links.old_y[s.b]}, {links.x[s.b], links.y[s.b]}};
+      const moving_point p = path_of(masses, m);
+      const moving_point a = path_of(links, s.a);
+      const moving_point b = path_of(links, s.b);
       n += find_crossing(p, a, b).has_value();
     };
     const std::size_t n_links = links.springs.size() + links.muscles.size();

@@ -15,6 +15,7 @@ option(SODA_WERROR "Treat warnings as errors" OFF)
 option(SODA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SODA_BUILD_TESTS "Build the tests" ON)
 option(SODA_BUILD_BENCH "Build the benchmarks" ON)
+option(SODA_BUILD_SERVER "Build the tournament server" ON)
 option(SODA_BUILD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 set(SODA_SHARED_MODELS "${CMAKE_SOURCE_DIR}/../shared/models" CACHE PATH
     "Folder of real SodaConstructor models; tests that need it skip when absent")
@@ -32,10 +33,21 @@ pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 # Static archives of the two small C/C++ libraries the engine uses: a
 # `sodasumo bout` is a short process, and every shared object costs start-up.
 find_library(XXHASH_STATIC NAMES libxxhash.a REQUIRED)
+# The server and the CLI's client commands: Debian's Boost 1.81 (not the
+# default 1.74), linked statically so `sodasumo bout` does not pay for it at start-up.
+set(Boost_USE_STATIC_LIBS ON)
+find_package(Boost 1.81...<1.82 CONFIG REQUIRED COMPONENTS url)
+find_package(SQLiteCpp REQUIRED)
+find_package(OpenSSL REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(Threads REQUIRED)
 option(SODA_STATIC_RUNTIME "Link libstdc++ and libgcc statically into executables (faster start-up)" ON)
 
 add_subdirectory(common)
 add_subdirectory(cli)
+if(SODA_BUILD_SERVER)
+  add_subdirectory(server)
+endif()
 
 if(SODA_BUILD_TESTS)
   enable_testing()

@@ -7,10 +7,11 @@ packages=(
   build-essential cmake ninja-build pkg-config git
   libpugixml-dev nlohmann-json3-dev libcli11-dev libxxhash-dev libexpected-dev
   libspdlog-dev libfmt-dev
+  libboost1.81-dev libboost-url1.81-dev libsqlitecpp-dev libsqlite3-dev libssl-dev sqlite3
   libgtest-dev libbenchmark-dev
 )
 if [[ "${1:-}" == "--test" ]]; then
-  packages+=(clang libclang-rt-14-dev)  # the libFuzzer target
+  packages+=(clang libclang-rt-14-dev wrk)  # the libFuzzer target; wrk for the server benchmarks
 fi
 
 missing=()

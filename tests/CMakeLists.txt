@@ -27,3 +27,23 @@ add_test(NAME cli.version COMMAND sodasumo --version)
 add_test(NAME cli.validate_project_models COMMAND sh -c "$<TARGET_FILE:sodasumo> validate ${CMAKE_SOURCE_DIR}/models/*.xml")
 add_test(NAME cli.unknown_command COMMAND sodasumo wrestle)
 set_tests_properties(cli.unknown_command PROPERTIES WILL_FAIL TRUE)
+
+# The server: its libraries, the real server on loopback, and the real binary.
+if(SODA_BUILD_SERVER)
+  add_executable(server_tests
+    server/test_http.cpp
+    server/server_fixture.cpp
+    server/rating_test.cpp
+    server/store_test.cpp
+    server/api_test.cpp
+    server/crash_test.cpp
+    server/openapi_test.cpp
+  )
+  target_link_libraries(server_tests PRIVATE sodasumo_server_lib soda_warnings GTest::gtest_main)
+  target_compile_definitions(server_tests PRIVATE
+    SODA_PROJECT_MODELS="${CMAKE_SOURCE_DIR}/models"
+    SODA_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    SODA_SERVER_BINARY="$<TARGET_FILE:sodasumo-server>")
+  add_dependencies(server_tests sodasumo-server)
+  gtest_discover_tests(server_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endif()

@@ -1,0 +1,440 @@
+openapi: 3.0.3
+info:
+  title: SodaSumo tournament server
+  version: 0.1.0
+  description: |
+    REST API of `sodasumo-server`. Every error is JSON
+    `{"error":{"code":"snake_case","message":"one plain sentence", ...}}`; some errors add
+    `where` (the field or the model element at fault), `existing_id` or `retry_after`.
+    Writes need `Authorization: Bearer <token>` (POST /api/accounts gives a token once).
+    Limits (flags in docs/server.md): request body 1 MiB, headers 8 KiB, 30 s to read a
+    request; models as docs/models.md; 20 uploads per account per hour; 20 queued
+    challenges per account; pages of at most 200.
+servers:
+  - url: http://127.0.0.1:8080
+components:
+  securitySchemes:
+    bearer:
+      type: http
+      scheme: bearer
+  parameters:
+    id:
+      name: id
+      in: path
+      required: true
+      schema: {type: integer, minimum: 1}
+    offset:
+      name: offset
+      in: query
+      schema: {type: integer, minimum: 0, default: 0}
+    limit:
+      name: limit
+      in: query
+      schema: {type: integer, minimum: 1, maximum: 200, default: 50}
+  responses:
+    error:
+      description: An error
+      content:
+        application/json:
+          schema: {$ref: '#/components/schemas/Error'}
+  schemas:
+    Error:
+      type: object
+      required: [error]
+      properties:
+        error:
+          type: object
+          required: [code, message]
+          properties:
+            code: {type: string, example: invalid_model}
+            message: {type: string, example: "Spring#1 (line 30): end 'b' refers to Mass#9, which does not exist"}
+            where: {type: string, example: "Spring#1 (line 30)"}
+            existing_id: {type: integer}
+            retry_after: {type: integer, description: seconds}
+    Account:
+      type: object
+      properties:
+        id: {type: integer}
+        name: {type: string}
+        created: {type: string, format: date-time}
+        token: {type: string, description: "only in the answer to POST /api/accounts", example: "sst_0123...(64 hex)"}
+    Owner:
+      type: object
+      properties:
+        id: {type: integer}
+        name: {type: string}
+    Model:
+      type: object
+      properties:
+        id: {type: integer}
+        name: {type: string}
+        owner: {$ref: '#/components/schemas/Owner'}
+        masses: {type: integer}
+        springs: {type: integer}
+        muscles: {type: integer}
+        hash: {type: string, description: canonical content hash, 32 hex digits}
+        created: {type: string, format: date-time}
+        retired: {type: boolean}
+        retired_at: {type: string, format: date-time, nullable: true}
+        rating: {type: number, description: Glicko-2 rating on the Glicko scale}
+        deviation: {type: number}
+        volatility: {type: number}
+        matches: {type: integer}
+        wins: {type: integer}
+        draws: {type: integer}
+        losses: {type: integer}
+        placement_remaining: {type: integer}
+        rank: {type: integer, nullable: true}
+    ModelDetail:
+      allOf:
+        - $ref: '#/components/schemas/Model'
+        - type: object
+          properties:
+            recent_bouts:
+              type: array
+              items: {$ref: '#/components/schemas/Bout'}
+            matches_history:
+              type: array
+              items: {$ref: '#/components/schemas/MatchSummary'}
+    MatchSummary:
+      type: object
+      properties:
+        id: {type: integer}
+        kind: {type: string, enum: [placement, ladder]}
+        opponent: {type: integer}
+        result: {type: string, enum: [win, draw, loss]}
+        points: {type: integer, description: this model's score margin over both legs}
+        rating_before: {type: number}
+        rating_after: {type: number}
+        deviation_after: {type: number}
+        finished: {type: string, format: date-time}
+    LadderEntry:
+      type: object
+      properties:
+        rank: {type: integer}
+        model:
+          type: object
+          properties:
+            id: {type: integer}
+            name: {type: string}
+            owner: {$ref: '#/components/schemas/Owner'}
+        rating: {type: number}
+        deviation: {type: number}
+        matches: {type: integer}
+        wins: {type: integer}
+        draws: {type: integer}
+        losses: {type: integer}
+        provisional: {type: boolean, description: placement matches still to play}
+    Side:
+      type: object
+      properties:
+        id: {type: integer}
+        name: {type: string}
+    Turn:
+      type: object
+      properties:
+        flipped: {type: boolean}
+        inverted: {type: boolean}
+        mirrored: {type: boolean}
+    Result:
+      type: object
+      properties:
+        score: {type: integer, description: "> 0 the left model won by that much, < 0 the right"}
+        winner: {type: string, enum: [left, right, draw]}
+        frames: {type: integer}
+        contact:
+          type: object
+          nullable: true
+          properties:
+            frame: {type: integer}
+            x: {type: number}
+        trajectory_hash: {type: string, description: XXH3-64 of every frame, 16 hex digits}
+        left: {$ref: '#/components/schemas/Turn'}
+        right: {$ref: '#/components/schemas/Turn'}
+        tunnelled: {type: integer}
+    Bout:
+      type: object
+      properties:
+        id: {type: integer}
+        kind: {type: string, enum: [challenge, placement, ladder, league]}
+        match: {type: integer, nullable: true}
+        leg: {type: integer, nullable: true}
+        status: {type: string, enum: [queued, running, done, failed]}
+        left: {$ref: '#/components/schemas/Side'}
+        right: {$ref: '#/components/schemas/Side'}
+        ruleset: {type: string, enum: [classic, arena]}
+        seconds: {type: integer}
+        directions:
+          type: object
+          properties:
+            left: {type: string, enum: [as-saved, inverted, mirrored, auto]}
+            right: {type: string, enum: [as-saved, inverted, mirrored, auto]}
+        created: {type: string, format: date-time}
+        started: {type: string, format: date-time, nullable: true}
+        finished: {type: string, format: date-time, nullable: true}
+        engine_version: {type: string, nullable: true}
+        result:
+          allOf: [{$ref: '#/components/schemas/Result'}]
+          nullable: true
+        error: {type: string, nullable: true}
+paths:
+  /healthz:
+    get:
+      summary: Liveness; 503 while the server stops
+      responses:
+        '200':
+          description: Serving
+          content:
+            application/json:
+              schema:
+                type: object
+                properties:
+                  status: {type: string, enum: [ok, stopping]}
+                  version: {type: string}
+                  queue: {type: integer}
+                  running: {type: integer}
+                  ruleset: {type: string}
+        '503': {$ref: '#/components/responses/error'}
+  /metrics:
+    get:
+      summary: Prometheus text format
+      responses:
+        '200':
+          description: "sodasumo_http_requests_total, sodasumo_http_request_duration_seconds, sodasumo_queue_depth, sodasumo_bouts_running, sodasumo_bouts_total, sodasumo_bout_seconds_total, sodasumo_bout_simulated_seconds_total, sodasumo_websocket_viewers"
+          content:
+            text/plain: {}
+  /api/accounts:
+    post:
+      summary: Create an account; the token is shown once
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              type: object
+              required: [name]
+              properties:
+                name: {type: string, pattern: '^[A-Za-z0-9_.-]{1,32}$'}
+      responses:
+        '201':
+          description: Created
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Account'}
+        '400': {$ref: '#/components/responses/error'}
+        '409': {$ref: '#/components/responses/error'}
+  /api/accounts/me:
+    get:
+      summary: The account the token belongs to
+      security: [{bearer: []}]
+      responses:
+        '200':
+          description: The account, with its model count (or {"admin":true})
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Account'}
+        '401': {$ref: '#/components/responses/error'}
+  /api/models:
+    post:
+      summary: Upload a model (the raw SodaConstructor XML as the body)
+      security: [{bearer: []}]
+      parameters:
+        - name: name
+          in: query
+          description: The model's name on the ladder; default the name in the file
+          schema: {type: string, maxLength: 64}
+      requestBody:
+        required: true
+        content:
+          application/xml: {}
+      responses:
+        '201':
+          description: Uploaded; placement matches are queued
+          headers:
+            Location: {schema: {type: string}}
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Model'}
+        '400': {$ref: '#/components/responses/error'}
+        '401': {$ref: '#/components/responses/error'}
+        '403': {$ref: '#/components/responses/error'}
+        '409':
+          description: The same creature (canonical hash) is already uploaded; `existing_id` names it
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Error'}
+        '413': {$ref: '#/components/responses/error'}
+        '422':
+          description: The file is not a valid model; `message` and `where` locate the problem
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Error'}
+        '429':
+          description: Over the upload quota
+          headers:
+            Retry-After: {schema: {type: integer}}
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Error'}
+    get:
+      summary: All models, oldest first
+      parameters:
+        - $ref: '#/components/parameters/offset'
+        - $ref: '#/components/parameters/limit'
+        - name: owner
+          in: query
+          schema: {type: string}
+      responses:
+        '200':
+          description: A page of models
+          content:
+            application/json:
+              schema:
+                type: object
+                properties:
+                  models:
+                    type: array
+                    items: {$ref: '#/components/schemas/Model'}
+                  total: {type: integer}
+                  offset: {type: integer}
+                  limit: {type: integer}
+        '400': {$ref: '#/components/responses/error'}
+        '404': {$ref: '#/components/responses/error'}
+  /api/models/{id}:
+    get:
+      summary: A model with its recent bouts and rating history
+      parameters: [{$ref: '#/components/parameters/id'}]
+      responses:
+        '200':
+          description: The model
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/ModelDetail'}
+        '404': {$ref: '#/components/responses/error'}
+  /api/models/{id}/xml:
+    get:
+      summary: The uploaded file, byte for byte
+      parameters: [{$ref: '#/components/parameters/id'}]
+      responses:
+        '200':
+          description: SodaConstructor XML
+          content:
+            application/xml: {}
+        '404': {$ref: '#/components/responses/error'}
+  /api/models/{id}/retire:
+    post:
+      summary: Take a model off the ladder (its owner or the admin); its history stays
+      security: [{bearer: []}]
+      parameters: [{$ref: '#/components/parameters/id'}]
+      responses:
+        '200':
+          description: The retired model
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Model'}
+        '401': {$ref: '#/components/responses/error'}
+        '403': {$ref: '#/components/responses/error'}
+        '404': {$ref: '#/components/responses/error'}
+  /api/ladder:
+    get:
+      summary: Active models by rating (then lower deviation, then id)
+      parameters:
+        - $ref: '#/components/parameters/offset'
+        - $ref: '#/components/parameters/limit'
+      responses:
+        '200':
+          description: A page of the ladder
+          content:
+            application/json:
+              schema:
+                type: object
+                properties:
+                  ladder:
+                    type: array
+                    items: {$ref: '#/components/schemas/LadderEntry'}
+                  total: {type: integer}
+                  offset: {type: integer}
+                  limit: {type: integer}
+                  generation: {type: integer, description: changes whenever the ladder does}
+        '400': {$ref: '#/components/responses/error'}
+  /api/bouts:
+    post:
+      summary: Ask for an unrated bout between two models
+      security: [{bearer: []}]
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              type: object
+              required: [left, right]
+              properties:
+                left: {type: integer}
+                right: {type: integer}
+                ruleset: {type: string, enum: [classic, arena], description: default the server's}
+                seconds: {type: integer, minimum: 1, maximum: 600, default: 60}
+                directions:
+                  type: object
+                  properties:
+                    left: {type: string, enum: [as-saved, inverted, mirrored, auto], default: auto}
+                    right: {type: string, enum: [as-saved, inverted, mirrored, auto], default: auto}
+      responses:
+        '202':
+          description: Queued
+          headers:
+            Location: {schema: {type: string}}
+          content:
+            application/json:
+              schema:
+                type: object
+                properties:
+                  id: {type: integer}
+                  status: {type: string}
+                  url: {type: string}
+        '400': {$ref: '#/components/responses/error'}
+        '401': {$ref: '#/components/responses/error'}
+        '404': {$ref: '#/components/responses/error'}
+        '409': {$ref: '#/components/responses/error'}
+        '429': {$ref: '#/components/responses/error'}
+    get:
+      summary: Recent bouts, newest first
+      parameters:
+        - name: model
+          in: query
+          schema: {type: integer}
+        - $ref: '#/components/parameters/limit'
+      responses:
+        '200':
+          description: Bouts
+          content:
+            application/json:
+              schema:
+                type: object
+                properties:
+                  bouts:
+                    type: array
+                    items: {$ref: '#/components/schemas/Bout'}
+        '400': {$ref: '#/components/responses/error'}
+  /api/bouts/{id}:
+    get:
+      summary: A bout and, once done, its result
+      parameters: [{$ref: '#/components/parameters/id'}]
+      responses:
+        '200':
+          description: The bout
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Bout'}
+        '404': {$ref: '#/components/responses/error'}
+  /api/bouts/{id}/replay:
+    get:
+      summary: The bout's replay (docs/replay-format.md), played again and checked against its hash
+      parameters: [{$ref: '#/components/parameters/id'}]
+      responses:
+        '200':
+          description: Replay bytes
+          content:
+            application/vnd.sodasumo.replay: {}
+        '404': {$ref: '#/components/responses/error'}
+        '409': {$ref: '#/components/responses/error'}
+        '500': {$ref: '#/components/responses/error'}

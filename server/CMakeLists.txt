@@ -1,0 +1,57 @@
+# sodasumo-server: the tournament server. All of it lives in sodasumo_server_lib
+# so the tests run it in-process; main.cpp only parses flags and runs the app.
+
+# migrations/NNNN_name.sql, compiled in so a binary always carries its schema.
+file(GLOB SODA_MIGRATION_FILES CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/migrations/*.sql")
+list(SORT SODA_MIGRATION_FILES)
+set(SODA_MIGRATION_ENTRIES "")
+foreach(file IN LISTS SODA_MIGRATION_FILES)
+  get_filename_component(name "${file}" NAME)
+  string(REGEX MATCH "^([0-9]+)_" _ "${name}")
+  if(NOT CMAKE_MATCH_1)
+    message(FATAL_ERROR "migration ${name} does not start with a number")
+  endif()
+  math(EXPR version "${CMAKE_MATCH_1}")
+  file(READ "${file}" sql)
+  string(APPEND SODA_MIGRATION_ENTRIES
+         "    {${version}, \"${name}\", R\"soda_sql(${sql})soda_sql\"},\n")
+endforeach()
+configure_file(src/storage/migrations.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/migrations.cpp" @ONLY)
+
+add_library(sodasumo_server_lib STATIC
+  "${CMAKE_CURRENT_BINARY_DIR}/migrations.cpp"
+  src/app.cpp
+  src/config.cpp
+  src/json_views.cpp
+  src/metrics.cpp
+  src/tokens.cpp
+  src/rating/glicko2.cpp
+  src/storage/database.cpp
+  src/storage/store.cpp
+  src/ladder/matchmaker.cpp
+  src/ladder/ladder_cache.cpp
+  src/bouts/model_cache.cpp
+  src/bouts/bout_runner.cpp
+  src/bouts/worker_pool.cpp
+  src/bouts/replay_cache.cpp
+  src/bouts/replay_service.cpp
+  src/http/response.cpp
+  src/http/router.cpp
+  src/http/request_parsing.cpp
+  src/http/api.cpp
+  src/http/api_accounts.cpp
+  src/http/api_models.cpp
+  src/http/api_bouts.cpp
+  src/http/api_ops.cpp
+  src/http/http_session.cpp
+  src/http/listener.cpp
+)
+target_include_directories(sodasumo_server_lib PUBLIC src)
+target_link_libraries(sodasumo_server_lib
+  PUBLIC soda_common Boost::headers Boost::url SQLiteCpp nlohmann_json::nlohmann_json
+         spdlog::spdlog CLI11::CLI11 Threads::Threads OpenSSL::Crypto
+  PRIVATE soda_warnings)
+target_compile_definitions(sodasumo_server_lib PUBLIC BOOST_ASIO_NO_DEPRECATED BOOST_BEAST_USE_STD_STRING_VIEW)
+
+add_executable(sodasumo-server main.cpp)
+target_link_libraries(sodasumo-server PRIVATE sodasumo_server_lib soda_warnings)

@@ -1,0 +1,153 @@
+#include "app.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <spdlog/spdlog.h>
+
+#include "soda/model_hash.hpp"
+#include "soda/model_xml.hpp"
+#include "tokens.hpp"
+
+namespace soda::server {
+
+namespace net = boost::asio;
+
+net::ip::tcp::endpoint parse_listen_address(const std::string& text) {
+  const auto colon = text.rfind(':');
+  if (colon == std::string::npos) {
+    throw std::runtime_error("the listen address '" + text + "' is not host:port");
+  }
+  auto host = text.substr(0, colon);
+  if (host.size() >= 2 && host.front() == '[' && host.back() == ']') host = host.substr(1, host.size() - 2);
+  const auto port_text = text.substr(colon + 1);
+  boost::system::error_code ec;
+  const auto address = net::ip::make_address(host.empty() ? "0.0.0.0" : host, ec);
+  if (ec) throw std::runtime_error("the listen address '" + text + "' has no valid IP address");
+  int port = -1;
+  try {
+    std::size_t used = 0;
+    port = std::stoi(port_text, &used);
+    if (used != port_text.size()) port = -1;
+  } catch (const std::exception&) {
+    port = -1;
+  }
+  if (port < 0 || port > 65535) throw std::runtime_error("the listen address '" + text + "' has no valid port");
+  return {address, static_cast<unsigned short>(port)};
+}
+
+app::app(config c)
+    : config_(std::move(c)),
+      store_(config_.database, config_.ladder_settings),
+      metrics_(http::api::route_names()),
+      ladder_(store_),
+      models_(store_),
+      pool_(store_, models_, metrics_,
+            {config_.resolved_workers(), config_.ladder, 0},
+            [this](const storage::bout_record&, bool match_completed) {
+              if (match_completed) ladder_.invalidate();
+            }),
+      replay_cache_(config_.replay_cache_bytes),
+      replays_(store_, models_, pool_, replay_cache_),
+      api_({config_, store_, ladder_, pool_, replays_, metrics_}),
+      ioc_(config_.resolved_io_threads()),
+      signals_(ioc_) {
+  if (const int n = store_.requeue_running(); n > 0) {
+    spdlog::info("{} bouts left running by the last process are back in the queue", n);
+  }
+  if (!config_.seed_models.empty()) seed(config_.seed_models);
+  http::session_limits limits{config_.max_body_bytes, config_.max_header_bytes,
+                              config_.request_timeout};
+  try {
+    listener_ = std::make_shared<http::listener>(ioc_, parse_listen_address(config_.listen), api_,
+                                                 metrics_, limits);
+  } catch (const boost::system::system_error& e) {
+    throw std::runtime_error("cannot listen on " + config_.listen + ": " + e.code().message());
+  }
+  port_ = listener_->local_endpoint().port();
+  if (config_.port_file) {
+    std::ofstream(*config_.port_file) << port_ << "\n";
+  }
+}
+
+app::~app() {
+  stop();
+  if (stopper_.joinable()) stopper_.join();
+  pool_.stop();
+}
+
+void app::seed(const std::string& folder) {
+  std::vector<std::filesystem::path> files;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(folder, ec)) {
+    if (e.path().extension() == ".xml") files.push_back(e.path());
+  }
+  if (ec) throw std::runtime_error("cannot read the seed folder " + folder + ": " + ec.message());
+  std::sort(files.begin(), files.end());
+  auto house = store_.account_by_name("house");
+  if (!house) house = store_.create_account("house", token_hash(new_token()));
+  int added = 0;
+  for (const auto& path : files) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream text;
+    text << in.rdbuf();
+    const auto xml = text.str();
+    auto loaded = load_model(xml);
+    if (!loaded) {
+      spdlog::warn("seed {}: {}", path.string(), loaded.error().to_string());
+      continue;
+    }
+    storage::new_model m{house->id, path.stem().string(), xml, canonical_hash(*loaded),
+                         static_cast<int>(loaded->masses.size()),
+                         static_cast<int>(loaded->springs.size()),
+                         static_cast<int>(loaded->muscles.size())};
+    if (store_.model_by_hash(m.hash)) continue;
+    if (std::holds_alternative<storage::model_record>(store_.insert_model(m, std::nullopt))) ++added;
+  }
+  spdlog::info("seed: {} of {} models in {} were new", added, files.size(), folder);
+}
+
+int app::run(bool handle_signals) {
+  if (handle_signals) {
+    signals_.add(SIGINT);
+    signals_.add(SIGTERM);
+    signals_.async_wait([this](const boost::system::error_code& ec, int signal) {
+      if (ec) return;
+      spdlog::info("signal {}: stopping", signal);
+      stop();
+    });
+  }
+  pool_.start();
+  listener_->run();
+  spdlog::info("sodasumo-server listening on {}:{} ({} workers, {} IO threads, {} ladder)",
+               listener_->local_endpoint().address().to_string(), port_,
+               config_.resolved_workers(), config_.resolved_io_threads(),
+               config_.ladder_settings.ruleset);
+  std::vector<std::thread> threads;
+  const int n = config_.resolved_io_threads();
+  for (int i = 1; i < n; ++i) threads.emplace_back([this] { ioc_.run(); });
+  ioc_.run();
+  for (auto& t : threads) t.join();
+  if (stopper_.joinable()) stopper_.join();
+  spdlog::info("sodasumo-server stopped");
+  return 0;
+}
+
+void app::stop() {
+  std::call_once(stopping_, [this] {
+    api_.set_stopping();
+    listener_->stop();
+    // Waiting for the workers blocks, so it happens off the IO threads.
+    stopper_ = std::thread([this] {
+      pool_.stop();
+      net::post(ioc_, [this] {
+        signals_.cancel();
+        ioc_.stop();
+      });
+    });
+  });
+}
+
+}  // namespace soda::server

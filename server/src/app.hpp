@@ -1,0 +1,70 @@
+// The server as one object: storage, the worker pool, the caches, the api and
+// the listener, wired in dependency order and torn down in reverse. Tests run
+// it in-process; main.cpp runs it until SIGINT or SIGTERM.
+//
+// Shutdown: stop accepting, let each worker finish the bout in its hands (or
+// a later start puts it back in the queue), then stop the IO threads. Exit 0.
+#pragma once
+
+#include <memory>
+#include <thread>
+#include <vector>
+
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/signal_set.hpp>
+
+#include "bouts/model_cache.hpp"
+#include "bouts/replay_cache.hpp"
+#include "bouts/replay_service.hpp"
+#include "bouts/worker_pool.hpp"
+#include "config.hpp"
+#include "http/api.hpp"
+#include "http/listener.hpp"
+#include "ladder/ladder_cache.hpp"
+#include "metrics.hpp"
+#include "storage/store.hpp"
+
+namespace soda::server {
+
+class app {
+ public:
+  // Opens and migrates the database, uploads the seed models and binds the
+  // port. Throws std::runtime_error (with a plain sentence) on failure.
+  explicit app(config c);
+  ~app();
+  app(const app&) = delete;
+  app& operator=(const app&) = delete;
+
+  unsigned short port() const { return port_; }
+  // Serves until stop() or a signal (when `handle_signals`). Returns the exit code.
+  int run(bool handle_signals = true);
+  // Starts a graceful stop; safe from any thread, more than once.
+  void stop();
+
+  storage::store& store() { return store_; }
+
+ private:
+  void seed(const std::string& folder);
+  void shutdown();
+
+  config config_;
+  storage::store store_;
+  metrics metrics_;
+  ladder::ladder_cache ladder_;
+  bouts::model_cache models_;
+  bouts::worker_pool pool_;
+  bouts::replay_cache replay_cache_;
+  bouts::replay_service replays_;
+  http::api api_;
+  boost::asio::io_context ioc_;
+  std::shared_ptr<http::listener> listener_;
+  boost::asio::signal_set signals_;
+  unsigned short port_ = 0;
+  std::once_flag stopping_;
+  std::thread stopper_;
+};
+
+// "host:port" to an endpoint; throws std::runtime_error on a malformed address.
+boost::asio::ip::tcp::endpoint parse_listen_address(const std::string& text);
+
+}  // namespace soda::server

@@ -1,0 +1,36 @@
+#include "bouts/model_cache.hpp"
+
+#include <stdexcept>
+
+#include "soda/bout.hpp"
+#include "soda/model_xml.hpp"
+
+namespace soda::server::bouts {
+
+std::shared_ptr<const cached_model> model_cache::get(storage::row_id id) {
+  {
+    std::scoped_lock lock(mutex_);
+    if (auto it = entries_.find(id); it != entries_.end()) return it->second;
+  }
+  const auto record = store_.model(id);
+  const auto xml = store_.model_xml(id);
+  if (!record || !xml) throw std::runtime_error("model " + std::to_string(id) + " does not exist");
+  auto loaded = load_model(*xml);
+  if (!loaded) {
+    throw std::runtime_error("model " + std::to_string(id) + " no longer loads: " +
+                             loaded.error().to_string());
+  }
+  auto entry = std::make_shared<cached_model>();
+  entry->model = std::move(*loaded);
+  entry->model.name = record->name;  // the ladder's name, not the file's (often just "model")
+  if (record->natural_direction) {
+    entry->natural_direction = *record->natural_direction;
+  } else {
+    entry->natural_direction = natural_direction(entry->model);
+    store_.set_natural_direction(id, entry->natural_direction);
+  }
+  std::scoped_lock lock(mutex_);
+  return entries_.try_emplace(id, std::move(entry)).first->second;
+}
+
+}  // namespace soda::server::bouts

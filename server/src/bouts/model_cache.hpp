@@ -1,0 +1,35 @@
+// Parsed models by id, for the workers. A model never changes after upload,
+// so an entry, once built, is valid for the life of the process. Building one
+// parses the stored XML and, the first time a model ever plays, runs the
+// solo bout that finds its natural direction (stored, so that happens once
+// per model, not per process). CPU-bound: call from worker threads only.
+// Thread-safe; two workers asking for the same new model may both build it.
+#pragma once
+
+#include <memory>
+#include <mutex>
+#include <unordered_map>
+
+#include "soda/model.hpp"
+#include "storage/store.hpp"
+
+namespace soda::server::bouts {
+
+struct cached_model {
+  soda::model model;
+  int natural_direction = 1;
+};
+
+class model_cache {
+ public:
+  explicit model_cache(storage::store& store) : store_(store) {}
+  // Throws std::runtime_error if the model is missing or its XML no longer loads.
+  std::shared_ptr<const cached_model> get(storage::row_id id);
+
+ private:
+  storage::store& store_;
+  std::mutex mutex_;
+  std::unordered_map<storage::row_id, std::shared_ptr<const cached_model>> entries_;
+};
+
+}  // namespace soda::server::bouts

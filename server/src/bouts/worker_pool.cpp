@@ -1,0 +1,132 @@
+#include "bouts/worker_pool.hpp"
+
+#include <chrono>
+
+#include <spdlog/spdlog.h>
+
+#include "bouts/bout_runner.hpp"
+
+namespace soda::server::bouts {
+
+worker_pool::worker_pool(storage::store& store, model_cache& models, metrics& m,
+                         pool_settings settings, result_listener on_result)
+    : store_(store),
+      models_(models),
+      metrics_(m),
+      settings_(settings),
+      on_result_(std::move(on_result)) {
+  if (settings_.pending_ladder_matches <= 0) settings_.pending_ladder_matches = 2 * settings_.threads;
+}
+
+worker_pool::~worker_pool() { stop(); }
+
+void worker_pool::start() {
+  for (int i = 0; i < settings_.threads; ++i) threads_.emplace_back([this] { work(); });
+}
+
+void worker_pool::stop() {
+  {
+    std::scoped_lock lock(mutex_);
+    stopping_ = true;
+  }
+  cv_.notify_all();
+  for (auto& t : threads_) t.join();
+  threads_.clear();
+  std::deque<std::function<void()>> left;
+  {
+    std::scoped_lock lock(mutex_);
+    left.swap(jobs_);
+  }
+  for (auto& job : left) job();
+}
+
+void worker_pool::wake() {
+  {
+    std::scoped_lock lock(mutex_);
+    woken_ = true;
+  }
+  cv_.notify_all();
+}
+
+void worker_pool::post(std::function<void()> job) {
+  {
+    std::scoped_lock lock(mutex_);
+    if (!stopping_) {
+      jobs_.push_back(std::move(job));
+      job = nullptr;
+    }
+  }
+  if (job) {
+    job();  // stopping: run it here rather than drop it
+  } else {
+    cv_.notify_one();
+  }
+}
+
+void worker_pool::work() {
+  while (true) {
+    std::function<void()> job;
+    {
+      std::scoped_lock lock(mutex_);
+      if (stopping_) return;
+      if (!jobs_.empty()) {
+        job = std::move(jobs_.front());
+        jobs_.pop_front();
+      }
+    }
+    if (job) {
+      job();
+      continue;
+    }
+    try {
+      if (run_one_bout()) continue;
+      if (settings_.ladder && store_.top_up_ladder(settings_.pending_ladder_matches) > 0) continue;
+    } catch (const std::exception& e) {
+      spdlog::error("worker: {}", e.what());
+    }
+    std::unique_lock lock(mutex_);
+    // The timeout covers work that arrives without a wake(): another process
+    // writing the same database, or a ladder pair freed by a finished match.
+    cv_.wait_for(lock, std::chrono::seconds(1),
+                 [this] { return stopping_ || woken_ || !jobs_.empty(); });
+    woken_ = false;
+  }
+}
+
+bool worker_pool::run_one_bout() {
+  auto bout = store_.claim_next_bout();
+  if (!bout) return false;
+  ++running_;
+  const auto started = std::chrono::steady_clock::now();
+  bool done = false;
+  bool match_completed = false;
+  try {
+    const auto left = models_.get(bout->spec.left_id);
+    const auto right = models_.get(bout->spec.right_id);
+    const auto result = play(bout->spec, *left, *right);
+    const auto stored = to_stored(result);
+    const auto outcome = store_.finish_bout(bout->id, stored, std::string(engine_version));
+    if (outcome) {
+      done = true;
+      match_completed = outcome->match_completed.has_value();
+      bout->status = "done";
+      bout->result = stored;
+    } else {
+      spdlog::warn("bout {}: finished elsewhere; this result was not stored", bout->id);
+    }
+  } catch (const std::exception& e) {
+    spdlog::error("bout {} failed: {}", bout->id, e.what());
+    store_.fail_bout(bout->id, e.what());
+    bout->status = "failed";
+    bout->error = e.what();
+  }
+  const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - started;
+  --running_;
+  metrics_.record_bout(bout->spec.kind, done, wall, bout->spec.seconds);
+  spdlog::debug("bout {} ({} {} v {}) {} in {:.1f} ms", bout->id, bout->spec.kind, bout->left_name,
+                bout->right_name, bout->status, wall.count() * 1e3);
+  if (on_result_) on_result_(*bout, match_completed);
+  return true;
+}
+
+}  // namespace soda::server::bouts

@@ -1,0 +1,72 @@
+// The threads that play bouts. IO threads never do: they enqueue rows or post
+// jobs here. Each worker loops: run a posted job (replays) if there is one,
+// else claim the next queued bout from the store (by priority, then id), play
+// it and write its result; with nothing queued, book ladder matches; with
+// nothing to book, sleep until woken.
+//
+// stop() lets every worker finish the bout in its hands, so a graceful stop
+// never loses work; a bout interrupted by a crash goes back to the queue when
+// the next process starts (store::requeue_running).
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <deque>
+#include <functional>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "bouts/model_cache.hpp"
+#include "metrics.hpp"
+#include "storage/store.hpp"
+
+namespace soda::server::bouts {
+
+struct pool_settings {
+  int threads = 1;
+  bool ladder = true;  // book ladder matches when idle
+  int pending_ladder_matches = 0;  // 0: 2 per thread
+};
+
+class worker_pool {
+ public:
+  // Called on the worker thread after a bout's result is stored.
+  using result_listener = std::function<void(const storage::bout_record&, bool match_completed)>;
+
+  worker_pool(storage::store& store, model_cache& models, metrics& m, pool_settings settings,
+              result_listener on_result);
+  ~worker_pool();
+  worker_pool(const worker_pool&) = delete;
+  worker_pool& operator=(const worker_pool&) = delete;
+
+  void start();
+  // Idempotent; blocks until every worker has finished its current bout.
+  void stop();
+  // New rows in the queue.
+  void wake();
+  // A CPU-bound job, run ahead of queued bouts. Jobs still waiting at stop()
+  // run on the stopping thread, so none is dropped.
+  void post(std::function<void()> job);
+  int running() const { return running_.load(); }
+
+ private:
+  void work();
+  bool run_one_bout();
+
+  storage::store& store_;
+  model_cache& models_;
+  metrics& metrics_;
+  pool_settings settings_;
+  result_listener on_result_;
+
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  std::deque<std::function<void()>> jobs_;
+  bool stopping_ = false;
+  bool woken_ = false;
+  std::atomic<int> running_{0};
+  std::vector<std::thread> threads_;
+};
+
+}  // namespace soda::server::bouts

@@ -1,0 +1,100 @@
+#include "config.hpp"
+
+#include <algorithm>
+#include <iostream>
+#include <thread>
+
+#include <CLI/CLI.hpp>
+
+#include "soda/bout.hpp"
+#include "soda/ruleset.hpp"
+
+namespace soda::server {
+namespace {
+
+int cores() { return std::max(1, static_cast<int>(std::thread::hardware_concurrency())); }
+
+}  // namespace
+
+int config::resolved_workers() const { return workers > 0 ? workers : std::max(1, cores() - 1); }
+int config::resolved_io_threads() const { return io_threads > 0 ? io_threads : std::min(cores(), 2); }
+
+std::optional<config> parse_config(int argc, const char* const* argv, int& exit_code) {
+  config c;
+  CLI::App app{"sodasumo-server: the SodaSumo tournament server (REST + WebSocket)",
+               "sodasumo-server"};
+  app.set_version_flag("--version", "sodasumo-server 0.1.0");
+  std::string port_file;
+  int quota_minutes = 60;
+  int request_timeout = 30;
+  app.add_option("--listen", c.listen, "Address and port to listen on (port 0: any free port)")
+      ->envname("SODASUMO_LISTEN")
+      ->capture_default_str();
+  app.add_option("--db", c.database, "SQLite database file, created and migrated on start")
+      ->envname("SODASUMO_DB")
+      ->capture_default_str();
+  app.add_option("--workers", c.workers, "Bout worker threads (0: cores - 1, at least 1)")
+      ->envname("SODASUMO_WORKERS")
+      ->check(CLI::Range(0, 256));
+  app.add_option("--io-threads", c.io_threads, "HTTP/WebSocket threads (0: up to 2)")
+      ->envname("SODASUMO_IO_THREADS")
+      ->check(CLI::Range(0, 64));
+  app.add_option("--web-root", c.web_root, "Folder of the web client's static files")
+      ->envname("SODASUMO_WEB_ROOT");
+  app.add_option("--log-level", c.log_level, "trace, debug, info, warn, error or off")
+      ->envname("SODASUMO_LOG_LEVEL")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}))
+      ->capture_default_str();
+  app.add_option("--admin-token", c.admin_token, "Token that may retire any model")
+      ->envname("SODASUMO_ADMIN_TOKEN");
+  app.add_option("--seed-models", c.seed_models,
+                 "Folder of .xml models the house account uploads on start (skips duplicates)")
+      ->envname("SODASUMO_SEED_MODELS");
+  app.add_flag("!--no-ladder", c.ladder, "Do not schedule ladder matches")
+      ->envname("SODASUMO_NO_LADDER");
+  app.add_option("--port-file", port_file, "Write the port the server listens on to this file");
+  app.add_option("--ruleset", c.ladder_settings.ruleset, "Rule set of ladder bouts")
+      ->envname("SODASUMO_RULESET")
+      ->check(CLI::IsMember({"classic", "arena"}))
+      ->capture_default_str();
+  app.add_option("--seconds", c.ladder_settings.seconds, "Length of ladder bouts in seconds")
+      ->envname("SODASUMO_SECONDS")
+      ->check(CLI::Range(1, max_bout_seconds))
+      ->capture_default_str();
+  app.add_option("--placement-matches", c.ladder_settings.placement_matches,
+                 "Placement matches a new model plays")
+      ->envname("SODASUMO_PLACEMENT_MATCHES")
+      ->check(CLI::Range(0, 50))
+      ->capture_default_str();
+  app.add_option("--upload-quota", c.upload_quota.models, "Uploads per account per quota window")
+      ->envname("SODASUMO_UPLOAD_QUOTA")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  app.add_option("--quota-window", quota_minutes, "Quota window in minutes")
+      ->envname("SODASUMO_QUOTA_WINDOW")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  app.add_option("--max-queued-challenges", c.max_queued_challenges,
+                 "Challenges an account may have queued or running")
+      ->envname("SODASUMO_MAX_QUEUED_CHALLENGES")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  app.add_option("--request-timeout", request_timeout,
+                 "Seconds allowed to read a request or write a response")
+      ->envname("SODASUMO_REQUEST_TIMEOUT")
+      ->check(CLI::Range(1, 3600))
+      ->capture_default_str();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    exit_code = app.exit(e, std::cout, std::cerr);
+    return std::nullopt;
+  }
+  if (!port_file.empty()) c.port_file = port_file;
+  c.upload_quota.window = std::chrono::minutes(quota_minutes);
+  c.request_timeout = std::chrono::seconds(request_timeout);
+  exit_code = 0;
+  return c;
+}
+
+}  // namespace soda::server

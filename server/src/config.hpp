@@ -1,0 +1,44 @@
+// The server's settings, from flags or their SODASUMO_* environment variables
+// (a flag wins). Parsing is separate from running so tests build configs
+// directly. Documented in docs/server.md.
+#pragma once
+
+#include <chrono>
+#include <cstddef>
+#include <optional>
+#include <string>
+
+#include "storage/store.hpp"
+
+namespace soda::server {
+
+struct config {
+  std::string listen = "127.0.0.1:8080";  // host:port; port 0 picks a free one
+  std::string database = "sodasumo.db";
+  int workers = 0;     // bout threads; 0 = cores - 1, at least 1
+  int io_threads = 0;  // HTTP threads; 0 = min(cores, 2)
+  std::string web_root;  // static files for the web client; empty = none
+  std::string log_level = "info";
+  std::string admin_token;  // may retire any model; empty = no admin
+  std::string seed_models;  // a folder of .xml files uploaded on start by the "house" account
+  bool ladder = true;       // run matchmaking
+  std::optional<std::string> port_file;  // write the bound port here once listening
+
+  storage::ladder_settings ladder_settings;
+  storage::upload_quota upload_quota;
+  int max_queued_challenges = 20;  // per account, queued or running
+
+  std::size_t max_body_bytes = 1 << 20;   // = the loader's file limit
+  std::size_t max_header_bytes = 8 * 1024;
+  std::chrono::seconds request_timeout{30};  // to read a request or write a response
+  std::size_t replay_cache_bytes = 64 << 20;
+
+  int resolved_workers() const;
+  int resolved_io_threads() const;
+};
+
+// Parses argv. Returns the config, or nothing after printing help or an
+// error (exit_code tells which: 0 help/version, 2 bad usage).
+std::optional<config> parse_config(int argc, const char* const* argv, int& exit_code);
+
+}  // namespace soda::server

@@ -1,0 +1,76 @@
+// The REST API (docs/openapi.yaml): the route table and its handlers. Handlers
+// run on IO threads and do only quick work there: parse, validate, read or
+// write the store, answer. Anything CPU-bound (replays) goes to the worker
+// pool, which answers through the responder when it is done.
+#pragma once
+
+#include <atomic>
+#include <optional>
+#include <string>
+
+#include "bouts/replay_service.hpp"
+#include "bouts/worker_pool.hpp"
+#include "config.hpp"
+#include "http/router.hpp"
+#include "ladder/ladder_cache.hpp"
+#include "metrics.hpp"
+#include "storage/store.hpp"
+
+namespace soda::server::http {
+
+struct services {
+  const config& settings;
+  storage::store& store;
+  ladder::ladder_cache& ladder;
+  bouts::worker_pool& pool;
+  bouts::replay_service& replays;
+  server::metrics& stats;
+};
+
+// Who made a request: an account, the admin, or both unknown (no token).
+struct identity {
+  std::optional<storage::account> account;
+  bool admin = false;
+};
+
+class api {
+ public:
+  explicit api(services s);
+  // The route table only; `metrics` needs the names before an api exists.
+  static std::vector<std::string> route_names();
+
+  const router& routes() const { return router_; }
+  // Dispatches: unknown paths get 404, known paths with another method 405.
+  void handle(const request& req, const route_match& m, responder respond) const;
+  void set_stopping() { stopping_ = true; }
+
+ private:
+  void add_routes();
+  std::optional<identity> authenticate(const request& req) const;
+
+  // api_accounts.cpp
+  void create_account(const request&, const route_match&, responder) const;
+  void me(const request&, const route_match&, responder) const;
+  // api_models.cpp
+  void upload_model(const request&, const route_match&, responder) const;
+  void list_models(const request&, const route_match&, responder) const;
+  void get_model(const request&, const route_match&, responder) const;
+  void get_model_xml(const request&, const route_match&, responder) const;
+  void retire_model(const request&, const route_match&, responder) const;
+  void get_ladder(const request&, const route_match&, responder) const;
+  // api_bouts.cpp
+  void create_bout(const request&, const route_match&, responder) const;
+  void get_bout(const request&, const route_match&, responder) const;
+  void list_bouts(const request&, const route_match&, responder) const;
+  void get_replay(const request&, const route_match&, responder) const;
+  // api_ops.cpp
+  void healthz(const request&, const route_match&, responder) const;
+  void get_metrics(const request&, const route_match&, responder) const;
+  void static_file(const request&, const route_match&, responder) const;
+
+  services s_;
+  router router_;
+  std::atomic<bool> stopping_{false};
+};
+
+}  // namespace soda::server::http

@@ -1,0 +1,52 @@
+// POST /api/accounts, GET /api/accounts/me.
+#include "http/api.hpp"
+#include "http/request_parsing.hpp"
+#include "json_views.hpp"
+#include "tokens.hpp"
+
+namespace soda::server::http {
+
+void api::create_account(const request& req, const route_match&, responder respond) const {
+  using status = beast_http::status;
+  const auto body = nlohmann::json::parse(req.body(), nullptr, false);
+  if (body.is_discarded() || !body.is_object()) {
+    return respond(error_reply(req, status::bad_request, "bad_request",
+                               "the body must be a JSON object such as {\"name\":\"alice\"}"));
+  }
+  const auto name = body.value("name", nlohmann::json()).is_string()
+                        ? body["name"].get<std::string>()
+                        : std::string();
+  if (!valid_account_name(name)) {
+    return respond(error_reply(req, status::bad_request, "bad_name",
+                               "an account name is 1 to 32 letters, digits, '_', '-' or '.'",
+                               {{"where", "name"}}));
+  }
+  if (name == "house") {
+    return respond(error_reply(req, status::conflict, "name_taken",
+                               "the name 'house' is kept for the server's own models",
+                               {{"where", "name"}}));
+  }
+  const auto token = new_token();
+  const auto created = s_.store.create_account(name, token_hash(token));
+  if (!created) {
+    return respond(error_reply(req, status::conflict, "name_taken",
+                               "the account name '" + name + "' is taken", {{"where", "name"}}));
+  }
+  auto out = account_json(*created);
+  out["token"] = token;
+  respond(json_reply(req, status::created, out));
+}
+
+void api::me(const request& req, const route_match&, responder respond) const {
+  const auto who = authenticate(req);
+  if (!who) return respond(unauthorized_reply(req));
+  if (!who->account) {
+    return respond(json_reply(req, beast_http::status::ok, nlohmann::json{{"admin", true}}));
+  }
+  auto out = account_json(*who->account);
+  out["admin"] = false;
+  out["models"] = s_.store.model_count(who->account->id);
+  respond(json_reply(req, beast_http::status::ok, out));
+}
+
+}  // namespace soda::server::http

@@ -1,0 +1,162 @@
+// Bouts on request, bout status and lists, replays.
+#include "http/api.hpp"
+#include "http/request_parsing.hpp"
+#include "json_views.hpp"
+#include "soda/bout.hpp"
+#include "soda/ruleset.hpp"
+
+namespace soda::server::http {
+namespace {
+
+using status = beast_http::status;
+
+reply bad_field(const request& req, std::string where, std::string message) {
+  return error_reply(req, status::bad_request, "bad_parameter", std::move(message),
+                     {{"where", std::move(where)}});
+}
+
+}  // namespace
+
+void api::create_bout(const request& req, const route_match&, responder respond) const {
+  const auto who = authenticate(req);
+  if (!who) return respond(unauthorized_reply(req));
+  const auto body = nlohmann::json::parse(req.body(), nullptr, false);
+  if (body.is_discarded() || !body.is_object()) {
+    return respond(error_reply(req, status::bad_request, "bad_request",
+                               "the body must be a JSON object such as {\"left\":1,\"right\":2}"));
+  }
+  storage::bout_spec spec;
+  spec.kind = "challenge";
+  spec.ruleset = s_.settings.ladder_settings.ruleset;
+  if (who->account) spec.requested_by = who->account->id;
+  for (const char* side : {"left", "right"}) {
+    const auto it = body.find(side);
+    if (it == body.end() || !it->is_number_integer() || it->get<storage::row_id>() <= 0) {
+      return respond(bad_field(req, side, std::string(side) + " must be a model id"));
+    }
+    const auto id = it->get<storage::row_id>();
+    const auto model = s_.store.model(id);
+    if (!model) {
+      return respond(error_reply(req, status::not_found, "not_found",
+                                 "there is no model " + std::to_string(id), {{"where", side}}));
+    }
+    if (model->retired) {
+      return respond(error_reply(req, status::conflict, "model_retired",
+                                 "model " + std::to_string(id) + " is retired", {{"where", side}}));
+    }
+    (std::string_view(side) == "left" ? spec.left_id : spec.right_id) = id;
+  }
+  if (auto it = body.find("ruleset"); it != body.end()) {
+    if (!it->is_string() || !parse_ruleset(it->get<std::string>())) {
+      return respond(bad_field(req, "ruleset", "ruleset must be \"classic\" or \"arena\""));
+    }
+    spec.ruleset = it->get<std::string>();
+  }
+  if (auto it = body.find("seconds"); it != body.end()) {
+    if (!it->is_number_integer() || it->get<int>() < 1 || it->get<int>() > max_bout_seconds) {
+      return respond(bad_field(req, "seconds", "seconds must be a whole number from 1 to " +
+                                                   std::to_string(max_bout_seconds)));
+    }
+    spec.seconds = it->get<int>();
+  }
+  if (auto it = body.find("directions"); it != body.end()) {
+    if (!it->is_object()) {
+      return respond(bad_field(req, "directions", "directions must be an object {\"left\",\"right\"}"));
+    }
+    for (const char* side : {"left", "right"}) {
+      const auto d = it->find(side);
+      if (d == it->end()) continue;
+      if (!d->is_string() || !parse_direction(d->get<std::string>())) {
+        return respond(bad_field(req, std::string("directions.") + side,
+                                 "a direction is as-saved, inverted, mirrored or auto"));
+      }
+      (std::string_view(side) == "left" ? spec.left_dir : spec.right_dir) = d->get<std::string>();
+    }
+  }
+  if (who->account &&
+      s_.store.queued_challenges(who->account->id) >= s_.settings.max_queued_challenges) {
+    auto res = error_response(req, status::too_many_requests, "rate_limited",
+                              "this account already has " +
+                                  std::to_string(s_.settings.max_queued_challenges) +
+                                  " bouts waiting; try again when they finish");
+    res.set(beast_http::field::retry_after, "10");
+    return respond(make_reply(std::move(res)));
+  }
+  const auto id = s_.store.enqueue_bout(spec, storage::priority_challenge);
+  s_.pool.wake();
+  const auto url = "/api/bouts/" + std::to_string(id);
+  auto res = json_response(req, status::accepted,
+                           nlohmann::json{{"id", id}, {"status", "queued"}, {"url", url}}.dump());
+  res.set(beast_http::field::location, url);
+  respond(make_reply(std::move(res)));
+}
+
+void api::get_bout(const request& req, const route_match& m, responder respond) const {
+  const auto id = parse_id(m.params.at(0));
+  const auto bout = id ? s_.store.bout(*id) : std::nullopt;
+  if (!bout) {
+    return respond(error_reply(req, status::not_found, "not_found",
+                               "there is no bout " + m.params.at(0)));
+  }
+  respond(json_reply(req, status::ok, bout_json(*bout)));
+}
+
+void api::list_bouts(const request& req, const route_match& m, responder respond) const {
+  const auto query = parse_query(m.query);
+  if (!query) {
+    return respond(bad_field(req, query.error().where, query.error().message));
+  }
+  const auto page = parse_paging(*query);
+  if (!page) return respond(bad_field(req, page.error().where, page.error().message));
+  std::optional<storage::row_id> model;
+  if (auto it = query->find("model"); it != query->end()) {
+    model = parse_id(it->second);
+    if (!model) return respond(bad_field(req, "model", "model must be a model id"));
+  }
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& b : s_.store.bouts(model, page->limit)) list.push_back(bout_json(b));
+  respond(json_reply(req, status::ok, nlohmann::json{{"bouts", std::move(list)}}));
+}
+
+void api::get_replay(const request& req, const route_match& m, responder respond) const {
+  const auto id = parse_id(m.params.at(0));
+  if (!id) {
+    return respond(error_reply(req, status::not_found, "not_found",
+                               "there is no bout " + m.params.at(0)));
+  }
+  // The worker answers after the request's owner has moved on, so keep what
+  // the reply needs by value.
+  const unsigned version = req.version();
+  const bool keep_alive = req.keep_alive();
+  s_.replays.fetch(*id, [version, keep_alive, id = *id, respond](bouts::replay_outcome out) {
+    request shape{beast_http::verb::get, "/", version};
+    shape.keep_alive(keep_alive);
+    if (out.failure) {
+      using f = bouts::replay_failure;
+      switch (*out.failure) {
+        case f::not_found:
+          return respond(error_reply(shape, status::not_found, "not_found", out.message));
+        case f::not_finished:
+          return respond(error_reply(shape, status::conflict, "not_finished", out.message));
+        case f::engine_changed:
+          return respond(error_reply(shape, status::conflict, "engine_changed", out.message));
+        case f::mismatch:
+          return respond(error_reply(shape, status::internal_server_error, "replay_mismatch",
+                                     out.message));
+        case f::error:
+          return respond(error_reply(shape, status::internal_server_error, "internal", out.message));
+      }
+    }
+    beast_http::response<beast_http::vector_body<std::uint8_t>> res{status::ok, version};
+    res.set(beast_http::field::content_type, "application/vnd.sodasumo.replay");
+    res.set(beast_http::field::content_disposition,
+            "attachment; filename=\"bout-" + std::to_string(id) + ".ssrp\"");
+    res.set(beast_http::field::cache_control, "public, max-age=31536000, immutable");
+    res.keep_alive(keep_alive);
+    res.body() = *out.bytes;
+    res.prepare_payload();
+    respond(make_reply(std::move(res)));
+  });
+}
+
+}  // namespace soda::server::http

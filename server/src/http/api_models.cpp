@@ -1,0 +1,180 @@
+// Models and the ladder: upload, list, show, download, retire; GET /api/ladder.
+#include <variant>
+
+#include "http/api.hpp"
+#include "http/request_parsing.hpp"
+#include "json_views.hpp"
+#include "soda/model_hash.hpp"
+#include "soda/model_xml.hpp"
+
+namespace soda::server::http {
+namespace {
+
+using status = beast_http::status;
+
+reply bad_parameter_reply(const request& req, const bad_parameter& p) {
+  return error_reply(req, status::bad_request, "bad_parameter", p.message, {{"where", p.where}});
+}
+
+int count_springs(const soda::model& m) { return static_cast<int>(m.springs.size()); }
+int count_muscles(const soda::model& m) { return static_cast<int>(m.muscles.size()); }
+
+}  // namespace
+
+void api::upload_model(const request& req, const route_match& m, responder respond) const {
+  const auto who = authenticate(req);
+  if (!who) return respond(unauthorized_reply(req));
+  if (!who->account) {
+    return respond(error_reply(req, status::forbidden, "forbidden",
+                               "the admin token owns no models; upload with an account's token"));
+  }
+  const auto query = parse_query(m.query);
+  if (!query) return respond(bad_parameter_reply(req, query.error()));
+  if (req.body().empty()) {
+    return respond(error_reply(req, status::unprocessable_entity, "invalid_model",
+                               "the body is empty; send the model's XML as the body",
+                               {{"where", "body"}}));
+  }
+  auto loaded = load_model(req.body());
+  if (!loaded) {
+    const auto& e = loaded.error();
+    return respond(error_reply(req, status::unprocessable_entity, "invalid_model", e.to_string(),
+                               {{"where", e.where}}));
+  }
+  storage::new_model nm;
+  nm.owner_id = who->account->id;
+  if (auto it = query->find("name"); it != query->end()) {
+    nm.name = it->second;
+  } else {
+    nm.name = loaded->name;
+  }
+  if (nm.name.empty()) nm.name = "unnamed";
+  if (!valid_model_name(nm.name)) {
+    return respond(error_reply(req, status::bad_request, "bad_parameter",
+                               "a model name is 1 to 64 printable characters",
+                               {{"where", "name"}}));
+  }
+  nm.xml = req.body();
+  nm.hash = canonical_hash(*loaded);
+  nm.masses = static_cast<int>(loaded->masses.size());
+  nm.springs = count_springs(*loaded);
+  nm.muscles = count_muscles(*loaded);
+
+  auto outcome = s_.store.insert_model(nm, s_.settings.upload_quota);
+  if (auto* refusal = std::get_if<storage::upload_refusal>(&outcome)) {
+    if (const auto* dup = std::get_if<storage::duplicate_model>(refusal)) {
+      return respond(error_reply(req, status::conflict, "duplicate_model",
+                                 "this creature is already on the server as model " +
+                                     std::to_string(dup->existing_id),
+                                 {{"existing_id", dup->existing_id}}));
+    }
+    const auto& quota = std::get<storage::over_quota>(*refusal);
+    const auto wait = quota.retry_after.count();
+    auto res = error_response(req, status::too_many_requests, "rate_limited",
+                              "this account has uploaded " +
+                                  std::to_string(s_.settings.upload_quota.models) +
+                                  " models within the quota window; try again in " +
+                                  std::to_string(wait) + " s",
+                              {{"retry_after", wait}});
+    res.set(beast_http::field::retry_after, std::to_string(wait));
+    return respond(make_reply(std::move(res)));
+  }
+  const auto& model = std::get<storage::model_record>(outcome);
+  s_.ladder.invalidate();
+  s_.pool.wake();
+  auto res = json_response(req, status::created, model_json(model, std::nullopt).dump());
+  res.set(beast_http::field::location, "/api/models/" + std::to_string(model.id));
+  respond(make_reply(std::move(res)));
+}
+
+void api::list_models(const request& req, const route_match& m, responder respond) const {
+  const auto query = parse_query(m.query);
+  if (!query) return respond(bad_parameter_reply(req, query.error()));
+  const auto page = parse_paging(*query);
+  if (!page) return respond(bad_parameter_reply(req, page.error()));
+  std::optional<storage::row_id> owner;
+  if (auto it = query->find("owner"); it != query->end()) {
+    const auto account = s_.store.account_by_name(it->second);
+    if (!account) {
+      return respond(error_reply(req, status::not_found, "not_found",
+                                 "there is no account named '" + it->second + "'",
+                                 {{"where", "owner"}}));
+    }
+    owner = account->id;
+  }
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& model : s_.store.models(page->offset, page->limit, owner)) {
+    list.push_back(model_json(model, s_.ladder.rank_of(model.id)));
+  }
+  respond(json_reply(req, status::ok,
+                     nlohmann::json{{"models", std::move(list)},
+                                    {"total", s_.store.count_models(owner)},
+                                    {"offset", page->offset},
+                                    {"limit", page->limit}}));
+}
+
+void api::get_model(const request& req, const route_match& m, responder respond) const {
+  const auto id = parse_id(m.params.at(0));
+  const auto model = id ? s_.store.model(*id) : std::nullopt;
+  if (!model) {
+    return respond(error_reply(req, status::not_found, "not_found",
+                               "there is no model " + m.params.at(0)));
+  }
+  auto out = model_json(*model, s_.ladder.rank_of(model->id));
+  nlohmann::json recent = nlohmann::json::array();
+  for (const auto& b : s_.store.bouts(model->id, 10)) recent.push_back(bout_json(b));
+  out["recent_bouts"] = std::move(recent);
+  nlohmann::json history = nlohmann::json::array();
+  for (const auto& match : s_.store.matches_of(model->id, 100)) {
+    history.push_back(match_json(match, model->id));
+  }
+  out["matches_history"] = std::move(history);
+  respond(json_reply(req, status::ok, out));
+}
+
+void api::get_model_xml(const request& req, const route_match& m, responder respond) const {
+  const auto id = parse_id(m.params.at(0));
+  const auto xml = id ? s_.store.model_xml(*id) : std::nullopt;
+  if (!xml) {
+    return respond(error_reply(req, status::not_found, "not_found",
+                               "there is no model " + m.params.at(0)));
+  }
+  beast_http::response<beast_http::string_body> res{status::ok, req.version()};
+  res.set(beast_http::field::content_type, "application/xml");
+  res.set(beast_http::field::content_disposition,
+          "attachment; filename=\"model-" + std::to_string(*id) + ".xml\"");
+  res.set(beast_http::field::cache_control, "public, max-age=31536000, immutable");
+  res.keep_alive(req.keep_alive());
+  res.body() = *xml;
+  res.prepare_payload();
+  respond(make_reply(std::move(res)));
+}
+
+void api::retire_model(const request& req, const route_match& m, responder respond) const {
+  const auto who = authenticate(req);
+  if (!who) return respond(unauthorized_reply(req));
+  const auto id = parse_id(m.params.at(0));
+  const auto model = id ? s_.store.model(*id) : std::nullopt;
+  if (!model) {
+    return respond(error_reply(req, status::not_found, "not_found",
+                               "there is no model " + m.params.at(0)));
+  }
+  if (!who->admin && (!who->account || who->account->id != model->owner_id)) {
+    return respond(error_reply(req, status::forbidden, "forbidden",
+                               "only the owner of model " + std::to_string(model->id) +
+                                   " (or the admin) may retire it"));
+  }
+  const auto retired = s_.store.retire_model(model->id);
+  s_.ladder.invalidate();
+  respond(json_reply(req, status::ok, model_json(*retired, std::nullopt)));
+}
+
+void api::get_ladder(const request& req, const route_match& m, responder respond) const {
+  const auto query = parse_query(m.query);
+  if (!query) return respond(bad_parameter_reply(req, query.error()));
+  const auto page = parse_paging(*query);
+  if (!page) return respond(bad_parameter_reply(req, page.error()));
+  respond(json_reply(req, status::ok, *s_.ladder.page(page->offset, page->limit)));
+}
+
+}  // namespace soda::server::http

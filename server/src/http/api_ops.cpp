@@ -1,0 +1,91 @@
+// Operations (health, metrics) and the web client's static files.
+#include <filesystem>
+
+#include <boost/beast/core/file.hpp>
+
+#include "http/api.hpp"
+
+namespace soda::server::http {
+namespace {
+
+using status = beast_http::status;
+
+std::string_view mime_type(std::string_view path) {
+  const auto dot = path.rfind('.');
+  const auto ext = dot == std::string_view::npos ? std::string_view() : path.substr(dot);
+  if (ext == ".html") return "text/html; charset=utf-8";
+  if (ext == ".js" || ext == ".mjs") return "text/javascript; charset=utf-8";
+  if (ext == ".css") return "text/css; charset=utf-8";
+  if (ext == ".json") return "application/json";
+  if (ext == ".svg") return "image/svg+xml";
+  if (ext == ".png") return "image/png";
+  if (ext == ".ico") return "image/x-icon";
+  if (ext == ".xml") return "application/xml";
+  if (ext == ".webmanifest") return "application/manifest+json";
+  return "application/octet-stream";
+}
+
+}  // namespace
+
+void api::healthz(const request& req, const route_match&, responder respond) const {
+  const bool stopping = stopping_.load();
+  respond(json_reply(req, stopping ? status::service_unavailable : status::ok,
+                     nlohmann::json{{"status", stopping ? "stopping" : "ok"},
+                                    {"version", "0.1.0"},
+                                    {"queue", s_.store.queue_depth()},
+                                    {"running", s_.pool.running()},
+                                    {"ruleset", s_.settings.ladder_settings.ruleset}}));
+}
+
+void api::get_metrics(const request& req, const route_match&, responder respond) const {
+  respond(text_reply(req, status::ok,
+                     s_.stats.render({s_.store.queue_depth(), s_.pool.running()}),
+                     "text/plain; version=0.0.4; charset=utf-8"));
+}
+
+void api::static_file(const request& req, const route_match&, responder respond) const {
+  auto path = std::string_view(req.target());
+  path = path.substr(0, path.find('?'));
+  // No "..", no backslashes, no NULs: the path stays inside the web root.
+  if (path.empty() || path.front() != '/' || path.find("..") != std::string_view::npos ||
+      path.find('\\') != std::string_view::npos || path.find('\0') != std::string_view::npos) {
+    return respond(error_reply(req, status::bad_request, "bad_request", "that path is not allowed"));
+  }
+  std::string file = s_.settings.web_root + std::string(path);
+  std::error_code ec;
+  if (path.back() == '/' || std::filesystem::is_directory(file, ec)) {
+    file += (path.back() == '/' ? "" : "/");
+    file += "index.html";
+  }
+  beast_http::file_body::value_type body;
+  boost::beast::error_code bec;
+  body.open(file.c_str(), boost::beast::file_mode::scan, bec);
+  if (bec) {
+    // A client-side route of the single-page app: serve its shell.
+    const auto shell = s_.settings.web_root + "/index.html";
+    if (path.find('.') == std::string_view::npos) body.open(shell.c_str(), boost::beast::file_mode::scan, bec);
+    if (bec) {
+      return respond(error_reply(req, status::not_found, "not_found",
+                                 "there is nothing at " + std::string(path)));
+    }
+    file = shell;
+  }
+  const auto size = body.size();
+  if (req.method() == beast_http::verb::head) {
+    beast_http::response<beast_http::empty_body> res{status::ok, req.version()};
+    res.set(beast_http::field::content_type, mime_type(file));
+    res.content_length(size);
+    res.keep_alive(req.keep_alive());
+    return respond(make_reply(std::move(res)));
+  }
+  beast_http::response<beast_http::file_body> res{std::piecewise_construct,
+                                                  std::make_tuple(std::move(body)),
+                                                  std::make_tuple(status::ok, req.version())};
+  res.set(beast_http::field::content_type, mime_type(file));
+  res.set(beast_http::field::cache_control, "no-cache");
+  res.content_length(size);
+  res.keep_alive(req.keep_alive());
+  respond(make_reply(std::move(res)));
+}
+
+}  // namespace soda::server::http

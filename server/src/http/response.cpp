@@ -1,0 +1,70 @@
+#include "http/response.hpp"
+
+namespace soda::server::http {
+namespace {
+
+constexpr std::string_view server_name = "sodasumo-server/0.1.0";
+
+beast_http::response<beast_http::string_body> base(unsigned version, bool keep_alive,
+                                                   beast_http::status status,
+                                                   std::string_view content_type, std::string body) {
+  beast_http::response<beast_http::string_body> res{status, version};
+  res.set(beast_http::field::server, server_name);
+  res.set(beast_http::field::content_type, content_type);
+  res.keep_alive(keep_alive);
+  res.body() = std::move(body);
+  res.prepare_payload();
+  return res;
+}
+
+}  // namespace
+
+string_response json_response(const request& req, beast_http::status status, std::string serialized) {
+  return base(req.version(), req.keep_alive(), status, "application/json", std::move(serialized));
+}
+
+string_response error_response(const request& req, beast_http::status status, std::string_view code,
+                               std::string message, nlohmann::json extra) {
+  nlohmann::json error = std::move(extra);
+  error["code"] = code;
+  error["message"] = std::move(message);
+  return json_response(req, status, nlohmann::json{{"error", std::move(error)}}.dump());
+}
+
+reply json_reply(const request& req, beast_http::status status, std::string serialized) {
+  return make_reply(json_response(req, status, std::move(serialized)));
+}
+
+reply json_reply(const request& req, beast_http::status status, const nlohmann::json& body) {
+  return json_reply(req, status, body.dump());
+}
+
+reply text_reply(const request& req, beast_http::status status, std::string body,
+                 std::string_view content_type) {
+  return make_reply(base(req.version(), req.keep_alive(), status, content_type, std::move(body)));
+}
+
+reply error_reply(const request& req, beast_http::status status, std::string_view code,
+                  std::string message, nlohmann::json extra) {
+  return make_reply(error_response(req, status, code, std::move(message), std::move(extra)));
+}
+
+reply unauthorized_reply(const request& req) {
+  nlohmann::json body{
+      {"error",
+       {{"code", "unauthorized"},
+        {"message", "this needs an API token: send 'Authorization: Bearer <token>' "
+                    "(POST /api/accounts gives you one)"}}}};
+  auto res = base(req.version(), req.keep_alive(), beast_http::status::unauthorized,
+                  "application/json", body.dump());
+  res.set(beast_http::field::www_authenticate, "Bearer");
+  return make_reply(std::move(res));
+}
+
+reply error_reply(unsigned version, beast_http::status status, std::string_view code,
+                  std::string message) {
+  nlohmann::json body{{"error", {{"code", code}, {"message", std::move(message)}}}};
+  return make_reply(base(version, false, status, "application/json", body.dump()));
+}
+
+}  // namespace soda::server::http

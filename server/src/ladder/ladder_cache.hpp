@@ -1,0 +1,51 @@
+// The ladder as GET /api/ladder serves it: one snapshot of the store's ranking,
+// with each page serialised once and then shared by every request for it. A
+// stored result, an upload or a retirement invalidates the snapshot; the next
+// reader rebuilds it (one reader at a time, the others wait for it rather than
+// all querying SQLite). Thread-safe.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "storage/store.hpp"
+
+namespace soda::server::ladder {
+
+class ladder_cache {
+ public:
+  explicit ladder_cache(storage::store& store) : store_(store) {}
+
+  void invalidate();
+  // The JSON body of one page.
+  std::shared_ptr<const std::string> page(int offset, int limit);
+  // 1-based rank of an active model.
+  std::optional<int> rank_of(storage::row_id model);
+  std::uint64_t generation() const;
+
+ private:
+  struct snapshot {
+    std::uint64_t generation = 0;
+    std::vector<storage::ladder_row> rows;
+    std::unordered_map<storage::row_id, int> ranks;
+    std::mutex pages_mutex;
+    std::map<std::pair<int, int>, std::shared_ptr<const std::string>> pages;
+  };
+  std::shared_ptr<snapshot> current();
+  static constexpr std::size_t max_cached_pages = 256;
+
+  storage::store& store_;
+  mutable std::mutex mutex_;      // guards snapshot_ and generation_
+  std::mutex rebuild_mutex_;      // one rebuild at a time
+  std::shared_ptr<snapshot> snapshot_;
+  std::uint64_t generation_ = 1;
+};
+
+}  // namespace soda::server::ladder

@@ -1,0 +1,110 @@
+// What the store hands out: plain values copied out of SQLite, safe to keep
+// and to pass between threads. Ids are SQLite rowids; times are ISO 8601 UTC text.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+namespace soda::server::storage {
+
+using row_id = std::int64_t;
+
+struct account {
+  row_id id = 0;
+  std::string name;
+  std::string created;
+};
+
+struct rating_state {
+  double rating = 1500;
+  double deviation = 350;
+  double volatility = 0.06;
+};
+
+struct model_record {
+  row_id id = 0;
+  row_id owner_id = 0;
+  std::string owner_name;
+  std::string name;
+  int masses = 0, springs = 0, muscles = 0;
+  std::string hash;
+  std::string created;
+  std::optional<std::string> retired;
+  rating_state rating;
+  int matches = 0, wins = 0, draws = 0, losses = 0;
+  int placement_remaining = 0;
+  std::optional<int> natural_direction;
+};
+
+// A model as the upload handler has checked it.
+struct new_model {
+  row_id owner_id = 0;
+  std::string name;
+  std::string xml;
+  std::string hash;
+  int masses = 0, springs = 0, muscles = 0;
+};
+
+// What a bout is asked to be.
+struct bout_spec {
+  std::string kind = "challenge";  // challenge | placement | ladder | league
+  row_id left_id = 0, right_id = 0;
+  std::string ruleset = "arena";
+  int seconds = 60;
+  std::string left_dir = "auto", right_dir = "auto";
+  std::optional<row_id> requested_by;
+};
+
+struct stored_result {
+  int score = 0;
+  std::string winner;  // left | right | draw
+  int frames = 0;
+  std::optional<int> contact_frame;
+  std::optional<double> contact_x;
+  std::string trajectory_hash;  // 16 hex digits
+  bool left_inverted = false, left_mirrored = false;
+  bool right_inverted = false, right_mirrored = false;
+  int tunnelled = 0;
+};
+
+struct bout_record {
+  row_id id = 0;
+  bout_spec spec;
+  std::optional<row_id> match_id;
+  std::optional<int> leg;
+  int priority = 0;
+  std::string left_name, right_name;
+  std::string status;  // queued | running | done | failed
+  int attempts = 0;
+  std::string created;
+  std::optional<std::string> started, finished;
+  std::optional<std::string> engine_version;
+  std::optional<stored_result> result;
+  std::optional<std::string> error;
+};
+
+struct match_record {
+  row_id id = 0;
+  std::string kind;
+  row_id a_id = 0, b_id = 0;
+  std::string status;
+  std::optional<int> a_points;
+  std::optional<double> outcome;
+  std::optional<double> a_rating_before, a_rating_after, b_rating_before, b_rating_after;
+  std::optional<double> a_deviation_after, b_deviation_after;
+  std::string created;
+  std::optional<std::string> finished;
+};
+
+struct ladder_row {
+  row_id model_id = 0;
+  std::string name;
+  row_id owner_id = 0;
+  std::string owner_name;
+  rating_state rating;
+  int matches = 0, wins = 0, draws = 0, losses = 0;
+  bool provisional = false;  // placement matches still to play
+};
+
+}  // namespace soda::server::storage

@@ -1,0 +1,127 @@
+// The one module that talks to SQLite. Every public method is a whole unit of
+// work: it takes the store's mutex, runs in one transaction where it writes,
+// and returns plain values (records.hpp). Safe to call from any thread; calls
+// are serialised, which SQLite would do to writers anyway.
+//
+// Invariants it keeps:
+// - a bout's result is written once (also enforced by a trigger);
+// - finishing the second bout of a match, the match's outcome, both models'
+//   Glicko-2 ratings and their counters commit in the same transaction;
+// - models are never changed after upload except for their ladder state and
+//   `retired`; retiring voids the model's pending matches.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include <SQLiteCpp/Database.h>
+
+#include "ladder/matchmaker.hpp"
+#include "rating/glicko2.hpp"
+#include "storage/records.hpp"
+
+namespace soda::server::storage {
+
+struct ladder_settings {
+  std::string ruleset = "arena";
+  int seconds = 60;
+  int placement_matches = 5;
+  rating::glicko2_parameters glicko;
+  ladder::matchmaking_parameters matchmaking;
+};
+
+// Bout priorities: lower is claimed first.
+inline constexpr int priority_league = 0;
+inline constexpr int priority_placement = 1;
+inline constexpr int priority_challenge = 2;
+inline constexpr int priority_ladder = 3;
+
+struct upload_quota {
+  int models = 20;                              // per account ...
+  std::chrono::seconds window{std::chrono::hours(1)};  // ... per this long
+};
+
+struct duplicate_model {
+  row_id existing_id = 0;
+};
+struct over_quota {
+  std::chrono::seconds retry_after{0};
+};
+using upload_refusal = std::variant<duplicate_model, over_quota>;
+
+struct finish_outcome {
+  std::optional<row_id> match_completed;  // the match whose second bout this was
+};
+
+class store {
+ public:
+  store(const std::string& path, ladder_settings settings);
+  store(const store&) = delete;
+  store& operator=(const store&) = delete;
+
+  const ladder_settings& settings() const { return settings_; }
+
+  // ---- accounts
+  // Nothing when the name is taken.
+  std::optional<account> create_account(const std::string& name, const std::string& token_hash);
+  std::optional<account> account_by_token(const std::string& token_hash);
+  std::optional<account> account_by_name(const std::string& name);
+  int model_count(row_id owner_id);
+
+  // ---- models
+  // Inserts the model and books its placement matches in one transaction.
+  // `quota` is skipped when empty (the admin, the server's own seeding).
+  std::variant<model_record, upload_refusal> insert_model(const new_model& m,
+                                                          std::optional<upload_quota> quota);
+  std::optional<model_record> model(row_id id);
+  std::optional<std::string> model_xml(row_id id);
+  std::optional<row_id> model_by_hash(const std::string& hash);
+  std::vector<model_record> models(int offset, int limit, std::optional<row_id> owner);
+  int count_models(std::optional<row_id> owner);
+  // Sets `retired` (once) and voids the model's pending ladder matches,
+  // failing their queued bouts. Returns the model as it is now.
+  std::optional<model_record> retire_model(row_id id);
+  void set_natural_direction(row_id id, int direction);
+  std::vector<match_record> matches_of(row_id model_id, int limit);
+
+  // ---- ladder
+  // Active models, best first: rating, then lower deviation, then lower id.
+  std::vector<ladder_row> ladder();
+  // Books ladder matches until `pending_target` ladder matches are pending or
+  // the matchmaker finds no pair. Returns how many it booked.
+  int top_up_ladder(int pending_target);
+
+  // ---- bouts
+  row_id enqueue_bout(const bout_spec& spec, int priority);
+  std::optional<bout_record> bout(row_id id);
+  std::vector<bout_record> bouts(std::optional<row_id> model_id, int limit);
+  int queued_challenges(row_id account_id);
+  // The next queued bout by priority then id, now marked running.
+  std::optional<bout_record> claim_next_bout();
+  // Nothing changes, and nothing is returned, when the bout is not running
+  // (it was finished already or never claimed).
+  std::optional<finish_outcome> finish_bout(row_id id, const stored_result& r,
+                                            const std::string& engine_version);
+  bool fail_bout(row_id id, const std::string& error);
+  // Bouts left running by a previous process go back to the queue.
+  int requeue_running();
+  // A running bout this process will not finish (shutdown) goes back.
+  bool requeue(row_id id);
+  int queue_depth();
+
+ private:
+  void book_match(const std::string& kind, row_id a, row_id b, int priority);
+  void complete_match(row_id match_id);
+  std::vector<ladder::candidate> candidates();
+
+  std::mutex mutex_;
+  SQLite::Database db_;
+  ladder_settings settings_;
+};
+
+}  // namespace soda::server::storage

@@ -1,0 +1,162 @@
+// The server binary as a child process: kill -9 and SIGTERM in the middle of
+// bouts, then a restart on the same database. No result may be lost or
+// written twice, and the ladder's counters must agree with its matches.
+#include <gtest/gtest.h>
+
+#include <signal.h>
+
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <SQLiteCpp/Database.h>
+#include <SQLiteCpp/Statement.h>
+
+#include "server_fixture.hpp"
+
+namespace {
+
+using namespace soda::test;
+
+std::string read_text(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+int count(SQLite::Database& db, const std::string& sql) { return db.execAndGet(sql).getInt(); }
+
+// The ladder's invariants, checked straight on the file.
+// After a kill -9 bouts may be left running (the next start requeues them);
+// after a clean stop none is.
+void expect_consistent_ladder(const std::filesystem::path& db_path, bool stopped_cleanly) {
+  SQLite::Database db(db_path.string());
+  if (stopped_cleanly) {
+    EXPECT_EQ(count(db, "SELECT count(*) FROM bouts WHERE status = 'running'"), 0);
+  }
+  // Every rated match has exactly its two legs done.
+  EXPECT_EQ(count(db, "SELECT count(*) FROM matches m WHERE status = 'done' AND "
+                      "(SELECT count(*) FROM bouts b WHERE b.match_id = m.id AND b.status = 'done') <> 2"),
+            0);
+  // Each model's counters are exactly its done matches.
+  SQLite::Statement q(db,
+                      "SELECT id, matches, wins, draws, losses, "
+                      "(SELECT count(*) FROM matches x WHERE x.status = 'done' AND (x.a_id = m.id OR x.b_id = m.id)), "
+                      "(SELECT count(*) FROM matches x WHERE x.status = 'done' AND "
+                      "((x.a_id = m.id AND x.outcome = 1) OR (x.b_id = m.id AND x.outcome = 0))) "
+                      "FROM models m");
+  int models = 0;
+  while (q.executeStep()) {
+    ++models;
+    const int matches = q.getColumn(1).getInt();
+    EXPECT_EQ(matches, q.getColumn(5).getInt()) << "model " << q.getColumn(0).getInt();
+    EXPECT_EQ(q.getColumn(2).getInt(), q.getColumn(6).getInt()) << "model " << q.getColumn(0).getInt();
+    EXPECT_EQ(q.getColumn(2).getInt() + q.getColumn(3).getInt() + q.getColumn(4).getInt(), matches);
+  }
+  EXPECT_GT(models, 0);
+}
+
+TEST(Crash, KillNineInTheMiddleOfBoutsLosesNoResultAndWritesNoneTwice) {
+  temp_dir dir;
+  const auto db = dir.path() / "crash.db";
+  constexpr int bouts = 6;
+  std::vector<int> ids;
+  {
+    server_process server(db, {"--workers", "1", "--no-ladder", "--placement-matches", "0"});
+    const auto token = register_account(server.port(), "alice");
+    const auto a = upload(server.port(), token, read_text(project_model_path("inchworm"))).json()["id"];
+    const auto b = upload(server.port(), token, read_text(project_model_path("caterpillar"))).json()["id"];
+    for (int i = 0; i < bouts; ++i) {
+      const auto r = http_post(server.port(), "/api/bouts",
+                               nlohmann::json{{"left", a}, {"right", b}, {"seconds", 90}}.dump(),
+                               bearer(token));
+      ASSERT_EQ(r.status, 202u) << r.body;
+      ids.push_back(r.json()["id"].get<int>());
+    }
+    // Kill it while a bout is running, after at least one has finished.
+    ASSERT_TRUE(wait_for(
+        [&] {
+          return http_get(server.port(), "/api/bouts/" + std::to_string(ids[0])).json()["status"] == "done" &&
+                 http_get(server.port(), "/healthz").json()["running"] == 1;
+        },
+        120));
+    server.kill(SIGKILL);
+    EXPECT_EQ(server.wait(), 128 + SIGKILL);
+  }
+  std::set<int> interrupted;
+  {
+    SQLite::Database raw(db.string());
+    SQLite::Statement q(raw, "SELECT id FROM bouts WHERE status = 'running'");
+    while (q.executeStep()) interrupted.insert(q.getColumn(0).getInt());
+  }
+  EXPECT_EQ(interrupted.size(), 1u);
+
+  server_process again(db, {"--workers", "2", "--no-ladder"});
+  ASSERT_TRUE(wait_for(
+      [&] {
+        for (int id : ids) {
+          if (http_get(again.port(), "/api/bouts/" + std::to_string(id)).json()["status"] != "done") return false;
+        }
+        return true;
+      },
+      180));
+  // The same settings give the same bout: every result agrees, the re-run one included.
+  std::set<std::string> hashes;
+  for (int id : ids) {
+    const auto bout = http_get(again.port(), "/api/bouts/" + std::to_string(id)).json();
+    hashes.insert(bout["result"]["trajectory_hash"].get<std::string>());
+  }
+  EXPECT_EQ(hashes.size(), 1u);
+  again.kill(SIGTERM);
+  EXPECT_EQ(again.wait(), 0) << again.log();
+
+  SQLite::Database raw(db.string());
+  EXPECT_EQ(count(raw, "SELECT count(*) FROM bouts WHERE status = 'done'"), bouts);
+  for (int id : interrupted) {
+    EXPECT_EQ(count(raw, "SELECT attempts FROM bouts WHERE id = " + std::to_string(id)), 2);
+  }
+}
+
+TEST(Crash, TheLadderSurvivesKillNineAndStopsCleanlyOnSigterm) {
+  temp_dir dir;
+  const auto db = dir.path() / "ladder.db";
+  const std::vector<std::string> args = {"--workers", "2", "--seconds", "15", "--placement-matches", "2",
+                                         "--seed-models", SODA_PROJECT_MODELS};
+  int before = 0;
+  {
+    server_process server(db, args);
+    ASSERT_TRUE(wait_for([&] { return http_get(server.port(), "/api/ladder").json()["total"] == 13; }, 30));
+    // Let some matches finish, then crash mid-ladder.
+    ASSERT_TRUE(wait_for(
+        [&] {
+          SQLite::Database raw(db.string());
+          return count(raw, "SELECT count(*) FROM matches WHERE status = 'done'") >= 4;
+        },
+        120));
+    server.kill(SIGKILL);
+    server.wait();
+    SQLite::Database raw(db.string());
+    before = count(raw, "SELECT count(*) FROM matches WHERE status = 'done'");
+  }
+  expect_consistent_ladder(db, false);
+  {
+    server_process server(db, args);
+    EXPECT_NE(server.log().find("back in the queue"), std::string::npos) << server.log();
+    ASSERT_TRUE(wait_for(
+        [&] {
+          SQLite::Database raw(db.string());
+          return count(raw, "SELECT count(*) FROM matches WHERE status = 'done'") >= before + 4;
+        },
+        120));
+    server.kill(SIGTERM);
+    EXPECT_EQ(server.wait(), 0) << server.log();
+    EXPECT_NE(server.log().find("stopped"), std::string::npos);
+  }
+  expect_consistent_ladder(db, true);
+  SQLite::Database raw(db.string());
+  // The seed ran twice but uploaded each creature once.
+  EXPECT_EQ(count(raw, "SELECT count(*) FROM models"), 13);
+}
+
+}  // namespace

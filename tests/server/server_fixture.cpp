@@ -1,0 +1,150 @@
+#include "server_fixture.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+
+#include <spdlog/spdlog.h>
+
+extern char** environ;
+
+namespace soda::test {
+
+temp_dir::temp_dir() {
+  std::random_device rd;
+  path_ = std::filesystem::temp_directory_path() /
+          ("sodasumo-test-" + std::to_string(::getpid()) + "-" + std::to_string(rd()));
+  std::filesystem::create_directories(path_);
+}
+
+temp_dir::~temp_dir() {
+  std::error_code ec;
+  std::filesystem::remove_all(path_, ec);
+}
+
+server::config test_config(const std::filesystem::path& db) {
+  server::config c;
+  c.listen = "127.0.0.1:0";
+  c.database = db.string();
+  c.workers = 2;
+  c.io_threads = 2;
+  c.ladder_settings.seconds = 10;  // quick bouts: the tests check plumbing, not physics
+  c.ladder_settings.placement_matches = 3;
+  c.log_level = "warn";
+  return c;
+}
+
+running_server::running_server(server::config c) {
+  spdlog::set_level(spdlog::level::warn);
+  app_ = std::make_unique<server::app>(std::move(c));
+  thread_ = std::thread([this] { app_->run(false); });
+}
+
+running_server::~running_server() { stop(); }
+
+void running_server::stop() {
+  if (!thread_.joinable()) return;
+  app_->stop();
+  thread_.join();
+}
+
+std::string register_account(unsigned short port, const std::string& name) {
+  const auto r = http_post(port, "/api/accounts", nlohmann::json{{"name", name}}.dump());
+  if (r.status != 201) throw std::runtime_error("register failed: " + r.body);
+  return r.json().at("token").get<std::string>();
+}
+
+http_result upload(unsigned short port, const std::string& token, const std::string& xml,
+                   const std::string& name) {
+  header_map h = bearer(token);
+  h["Content-Type"] = "application/xml";
+  return http_post(port, name.empty() ? "/api/models" : "/api/models?name=" + name, xml, h);
+}
+
+bool wait_for(const std::function<bool()>& done, double seconds) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (std::chrono::steady_clock::now() < until) {
+    if (done()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return done();
+}
+
+std::filesystem::path project_model_path(const std::string& name) {
+  return std::filesystem::path(SODA_PROJECT_MODELS) / (name + ".xml");
+}
+
+server_process::server_process(const std::filesystem::path& db, std::vector<std::string> extra) {
+  const auto dir = db.parent_path();
+  const auto port_file = dir / ("port-" + std::to_string(std::random_device{}()));
+  log_path_ = dir / "server.log";
+  std::vector<std::string> args = {SODA_SERVER_BINARY, "--listen",    "127.0.0.1:0",
+                                   "--db",             db.string(),   "--port-file",
+                                   port_file.string(), "--log-level", "info"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 2, log_path_.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  const int rc = posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) throw std::runtime_error("cannot start " + args[0]);
+
+  const bool up = wait_for(
+      [&] {
+        std::ifstream in(port_file);
+        int p = 0;
+        if (in >> p && p > 0) {
+          port_ = static_cast<unsigned short>(p);
+          return true;
+        }
+        return false;
+      },
+      60);
+  std::filesystem::remove(port_file);
+  if (!up) {
+    kill(SIGKILL);
+    throw std::runtime_error("the server did not start: " + log());
+  }
+}
+
+server_process::~server_process() {
+  if (!status_) {
+    kill(SIGKILL);
+    wait();
+  }
+}
+
+void server_process::kill(int signal) {
+  if (!status_) ::kill(pid_, signal);
+}
+
+int server_process::wait() {
+  if (!status_) {
+    int st = 0;
+    ::waitpid(pid_, &st, 0);
+    status_ = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+  }
+  return *status_;
+}
+
+std::string server_process::log() const {
+  std::ifstream in(log_path_);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace soda::test

@@ -1,0 +1,73 @@
+// The real server, in-process, on an ephemeral loopback port with its own
+// temporary database; and the real server binary as a child process, for
+// the tests that kill it.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "app.hpp"
+#include "config.hpp"
+#include "test_http.hpp"
+
+namespace soda::test {
+
+// A fresh folder under the system's temp dir, removed at the end.
+class temp_dir {
+ public:
+  temp_dir();
+  ~temp_dir();
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+server::config test_config(const std::filesystem::path& db);
+
+class running_server {
+ public:
+  explicit running_server(server::config c);
+  ~running_server();
+  unsigned short port() const { return app_->port(); }
+  server::app& app() { return *app_; }
+  void stop();
+
+ private:
+  std::unique_ptr<server::app> app_;
+  std::thread thread_;
+};
+
+// Registers an account; returns its token.
+std::string register_account(unsigned short port, const std::string& name);
+// Uploads a file's XML; returns the response.
+http_result upload(unsigned short port, const std::string& token, const std::string& xml,
+                   const std::string& name = {});
+// Polls until `done` holds or `seconds` pass; returns whether it held.
+bool wait_for(const std::function<bool()>& done, double seconds);
+
+std::filesystem::path project_model_path(const std::string& name);
+
+// The server binary as a child process.
+class server_process {
+ public:
+  server_process(const std::filesystem::path& db, std::vector<std::string> extra_args = {});
+  ~server_process();
+  unsigned short port() const { return port_; }
+  void kill(int signal);
+  int wait();  // exit code, or 128 + signal
+  std::string log() const;
+
+ private:
+  int pid_ = -1;
+  unsigned short port_ = 0;
+  std::filesystem::path log_path_;
+  std::optional<int> status_;
+};
+
+}  // namespace soda::test

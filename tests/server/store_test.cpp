@@ -1,0 +1,171 @@
+// The storage module on a real SQLite file: migrations, uploads, the queue,
+// results written once, and a match's rating update in one transaction.
+#include <gtest/gtest.h>
+
+#include <SQLiteCpp/Database.h>
+
+#include "server_fixture.hpp"
+#include "storage/database.hpp"
+#include "storage/store.hpp"
+#include "tokens.hpp"
+
+namespace {
+
+using namespace soda::server::storage;
+
+struct StoreTest : ::testing::Test {
+  soda::test::temp_dir dir;
+  std::string db = (dir.path() / "test.db").string();
+
+  static new_model fake_model(row_id owner, int n) {
+    return {owner, "m" + std::to_string(n), "<xml/>", "hash" + std::to_string(n), 3, 2, 1};
+  }
+  static stored_result result(int score) {
+    stored_result r;
+    r.score = score;
+    r.winner = score > 0 ? "left" : score < 0 ? "right" : "draw";
+    r.frames = 501;
+    r.trajectory_hash = "0123456789abcdef";
+    return r;
+  }
+};
+
+TEST_F(StoreTest, MigratesToTheNewestVersionOnceAndRefusesANewerFile) {
+  { store s(db, {}); }
+  {
+    SQLite::Database raw(db, SQLite::OPEN_READWRITE);
+    EXPECT_EQ(schema_version(raw), embedded_migrations().back().version);
+    EXPECT_EQ(raw.execAndGet("PRAGMA journal_mode").getString(), "wal");
+    raw.exec("PRAGMA user_version = 999");
+  }
+  EXPECT_THROW(store(db, {}), std::runtime_error);
+}
+
+TEST_F(StoreTest, AccountsHaveUniqueNamesAndAreFoundByTokenHash) {
+  store s(db, {});
+  const auto a = s.create_account("alice", soda::server::token_hash("t1"));
+  ASSERT_TRUE(a);
+  EXPECT_FALSE(s.create_account("alice", soda::server::token_hash("t2")));
+  EXPECT_EQ(s.account_by_token(soda::server::token_hash("t1"))->id, a->id);
+  EXPECT_FALSE(s.account_by_token(soda::server::token_hash("nope")));
+}
+
+TEST_F(StoreTest, DuplicatesAndQuotaAreRefused) {
+  store s(db, {});
+  const auto a = s.create_account("alice", "h");
+  const upload_quota quota{2, std::chrono::hours(1)};
+  ASSERT_TRUE(std::holds_alternative<model_record>(s.insert_model(fake_model(a->id, 1), quota)));
+  auto dup = s.insert_model(fake_model(a->id, 1), quota);
+  ASSERT_TRUE(std::holds_alternative<upload_refusal>(dup));
+  EXPECT_TRUE(std::holds_alternative<duplicate_model>(std::get<upload_refusal>(dup)));
+  ASSERT_TRUE(std::holds_alternative<model_record>(s.insert_model(fake_model(a->id, 2), quota)));
+  auto over = s.insert_model(fake_model(a->id, 3), quota);
+  ASSERT_TRUE(std::holds_alternative<upload_refusal>(over));
+  const auto wait = std::get<over_quota>(std::get<upload_refusal>(over)).retry_after;
+  EXPECT_GT(wait.count(), 3500);
+  EXPECT_LE(wait.count(), 3600);
+  EXPECT_TRUE(std::holds_alternative<model_record>(s.insert_model(fake_model(a->id, 3), std::nullopt)));
+}
+
+TEST_F(StoreTest, PlacementBooksMatchesAgainstTheLadderSpread) {
+  ladder_settings ls;
+  ls.placement_matches = 2;
+  store s(db, ls);
+  const auto a = s.create_account("alice", "h");
+  for (int i = 1; i <= 4; ++i) s.insert_model(fake_model(a->id, i), std::nullopt);
+  // Models 2..4 were placed against 1, then 1-2, then two of 1-3: 1 + 2 + 2 matches.
+  int bouts = 0;
+  while (auto b = s.claim_next_bout()) {
+    EXPECT_EQ(b->spec.kind, "placement");
+    ++bouts;
+  }
+  EXPECT_EQ(bouts, 10);
+  EXPECT_EQ(s.model(4)->placement_remaining, 2);
+}
+
+TEST_F(StoreTest, AResultIsWrittenOnceAndAMatchRatesBothModelsTogether) {
+  ladder_settings ls;
+  ls.placement_matches = 1;
+  store s(db, ls);
+  const auto a = s.create_account("alice", "h");
+  s.insert_model(fake_model(a->id, 1), std::nullopt);
+  s.insert_model(fake_model(a->id, 2), std::nullopt);  // one placement match: 2 v 1
+  auto leg1 = s.claim_next_bout();
+  auto leg2 = s.claim_next_bout();
+  ASSERT_TRUE(leg1 && leg2);
+  EXPECT_FALSE(s.claim_next_bout());
+  EXPECT_EQ(leg1->spec.left_id, 2);
+  EXPECT_EQ(leg2->spec.left_id, 1);
+
+  auto first = s.finish_bout(leg1->id, result(30), "e");
+  ASSERT_TRUE(first);
+  EXPECT_FALSE(first->match_completed);
+  EXPECT_FALSE(s.finish_bout(leg1->id, result(-99), "e"));  // already written
+  EXPECT_EQ(s.bout(leg1->id)->result->score, 30);
+  EXPECT_EQ(s.model(2)->matches, 0);
+
+  // Leg 2: model 1 on the left wins by 10; model 2 still has 30 - 10 = +20.
+  auto second = s.finish_bout(leg2->id, result(10), "e");
+  ASSERT_TRUE(second && second->match_completed);
+  const auto m2 = s.model(2), m1 = s.model(1);
+  EXPECT_EQ(m2->wins, 1);
+  EXPECT_EQ(m1->losses, 1);
+  EXPECT_EQ(m2->matches, 1);
+  EXPECT_EQ(m2->placement_remaining, 0);
+  EXPECT_GT(m2->rating.rating, 1500);
+  EXPECT_LT(m1->rating.rating, 1500);
+  const auto history = s.matches_of(2, 10);
+  ASSERT_EQ(history.size(), 1u);
+  EXPECT_EQ(history[0].a_points, 20);
+
+  // The trigger holds even against a direct UPDATE.
+  SQLite::Database raw(db, SQLite::OPEN_READWRITE);
+  EXPECT_THROW(raw.exec("UPDATE bouts SET score = 0 WHERE id = " + std::to_string(leg1->id)),
+               SQLite::Exception);
+}
+
+TEST_F(StoreTest, RunningBoutsGoBackToTheQueueAfterACrash) {
+  {
+    store s(db, {});
+    const auto a = s.create_account("alice", "h");
+    s.insert_model(fake_model(a->id, 1), std::nullopt);
+    s.enqueue_bout({"challenge", 1, 1, "arena", 5, "auto", "auto", a->id}, priority_challenge);
+    ASSERT_TRUE(s.claim_next_bout());
+    EXPECT_FALSE(s.claim_next_bout());
+  }
+  store s(db, {});
+  EXPECT_EQ(s.requeue_running(), 1);
+  const auto again = s.claim_next_bout();
+  ASSERT_TRUE(again);
+  EXPECT_EQ(again->attempts, 2);
+}
+
+TEST_F(StoreTest, RetiringVoidsPendingMatchesAndLeavesTheLadder) {
+  ladder_settings ls;
+  ls.placement_matches = 1;
+  store s(db, ls);
+  const auto a = s.create_account("alice", "h");
+  s.insert_model(fake_model(a->id, 1), std::nullopt);
+  s.insert_model(fake_model(a->id, 2), std::nullopt);
+  EXPECT_EQ(s.queue_depth(), 2);
+  const auto retired = s.retire_model(1);
+  ASSERT_TRUE(retired && retired->retired);
+  EXPECT_EQ(s.queue_depth(), 0);
+  EXPECT_EQ(s.model(2)->placement_remaining, 0);
+  const auto ladder = s.ladder();
+  ASSERT_EQ(ladder.size(), 1u);
+  EXPECT_EQ(ladder[0].model_id, 2);
+}
+
+TEST_F(StoreTest, TopUpBooksLadderMatchesBetweenIdleModels) {
+  ladder_settings ls;
+  ls.placement_matches = 0;
+  store s(db, ls);
+  const auto a = s.create_account("alice", "h");
+  for (int i = 1; i <= 5; ++i) s.insert_model(fake_model(a->id, i), std::nullopt);
+  EXPECT_EQ(s.top_up_ladder(10), 2);  // five models: two pairs, one left idle
+  EXPECT_EQ(s.top_up_ladder(10), 0);
+  EXPECT_EQ(s.queue_depth(), 4);
+}
+
+}  // namespace

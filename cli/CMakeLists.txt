@@ -7,11 +7,14 @@ add_library(sodasumo_cli_lib STATIC
   src/model_commands.cpp
   src/replay_command.cpp
   src/replay_svg.cpp
+  src/http_client.cpp
+  src/credentials.cpp
+  src/client_commands.cpp
 )
 target_include_directories(sodasumo_cli_lib PUBLIC src)
 target_link_libraries(sodasumo_cli_lib
   PUBLIC soda_common
-  PRIVATE soda_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
+  PRIVATE soda_warnings CLI11::CLI11 nlohmann_json::nlohmann_json Boost::url Boost::headers Threads::Threads)
 
 add_executable(sodasumo main.cpp)
 target_link_libraries(sodasumo PRIVATE sodasumo_cli_lib soda_warnings)

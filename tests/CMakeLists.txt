@@ -13,9 +13,10 @@ add_executable(soda_tests
   replay_test.cpp
   project_models_test.cpp
   cli_test.cpp
+  cli_client_test.cpp
 )
 target_link_libraries(soda_tests PRIVATE sodasumo_cli_lib soda_common soda_warnings GTest::gtest_main
-  pugixml::static ${XXHASH_STATIC} nlohmann_json::nlohmann_json)
+  pugixml::static ${XXHASH_STATIC} nlohmann_json::nlohmann_json Boost::headers Threads::Threads)
 target_compile_definitions(soda_tests PRIVATE
   SODA_SHARED_MODELS="${SODA_SHARED_MODELS}"
   SODA_SHARED_REFERENCE="${SODA_SHARED_REFERENCE}"

@@ -1,5 +1,6 @@
 // `sodasumo bout A.xml B.xml`: one local bout, printed as a summary or JSON,
-// optionally recorded as a replay file.
+// optionally recorded as a replay file. `sodasumo bout ID` (one argument, a
+// number) instead shows a bout played on the server.
 #include <iomanip>
 #include <memory>
 #include <sstream>
@@ -7,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli.hpp"
+#include "client_commands.hpp"
 #include "commands.hpp"
 #include "files.hpp"
 #include "soda/bout.hpp"
@@ -23,6 +25,9 @@ struct bout_options {
   std::string left_dir = "auto", right_dir = "auto";
   bool json = false;
   std::string replay_file;
+  remote_options remote;  // bout ID only; remote.json mirrors `json`
+  // Set for the options that only a local bout has, to refuse them with an ID.
+  std::vector<CLI::Option*> local_only;
 };
 
 std::string hex64(std::uint64_t v) {
@@ -58,6 +63,18 @@ nlohmann::json to_json(const bout_result& r, const bout_settings& s) {
 }
 
 int run_bout_command(const bout_options& o, context& ctx) {
+  if (o.right_file.empty()) {
+    const auto id = parse_id(o.left_file);
+    if (!id) throw cli_error(usage, "bout needs two model files, or one bout id to show a bout from the server.");
+    for (const CLI::Option* opt : o.local_only)
+      if (opt->count() > 0)
+        throw cli_error(usage, opt->get_name() + " applies to local bouts only, not to 'bout " + o.left_file + "'.");
+    remote_options remote = o.remote;
+    remote.json = o.json;
+    return show_remote_bout(*id, remote, ctx);
+  }
+  if (!o.remote.server.empty())
+    throw cli_error(usage, "--server applies to 'bout ID' only; a bout of two files is played here.");
   bout_settings s;
   const auto rules = parse_ruleset(o.rules);
   if (!rules) throw cli_error(usage, "unknown ruleset '" + o.rules + "'; use classic or arena.");
@@ -86,20 +103,25 @@ int run_bout_command(const bout_options& o, context& ctx) {
 
 void add_bout_command(CLI::App& app, context& ctx) {
   auto o = std::make_shared<bout_options>();
-  CLI::App* cmd = app.add_subcommand("bout", "Play one bout between two model files");
-  cmd->add_option("left", o->left_file, "Model on the left")->required();
-  cmd->add_option("right", o->right_file, "Model on the right")->required();
-  cmd->add_option("--ruleset", o->rules, "Rules: classic (the 2008 engine) or arena (fair collisions)")
-      ->capture_default_str();
-  cmd->add_option("--seconds", o->seconds, "Time limit; the bout runs seconds*50+1 frames")
-      ->check(CLI::Range(1, max_bout_seconds))
-      ->capture_default_str();
-  cmd->add_option("--left", o->left_dir, "Left model's direction: as-saved, inverted, mirrored or auto")
-      ->capture_default_str();
-  cmd->add_option("--right", o->right_dir, "Right model's direction: as-saved, inverted, mirrored or auto")
-      ->capture_default_str();
+  CLI::App* cmd = app.add_subcommand("bout", "Play one bout between two model files, or show bout ID from the server");
+  cmd->add_option("left", o->left_file, "Model on the left (or a bout id on the server)")->required();
+  cmd->add_option("right", o->right_file, "Model on the right");
+  o->local_only = {
+      cmd->add_option("--ruleset", o->rules, "Rules: classic (the 2008 engine) or arena (fair collisions)")
+          ->capture_default_str(),
+      cmd->add_option("--seconds", o->seconds, "Time limit; the bout runs seconds*50+1 frames")
+          ->check(CLI::Range(1, max_bout_seconds))
+          ->capture_default_str(),
+      cmd->add_option("--left", o->left_dir, "Left model's direction: as-saved, inverted, mirrored or auto")
+          ->capture_default_str(),
+      cmd->add_option("--right", o->right_dir, "Right model's direction: as-saved, inverted, mirrored or auto")
+          ->capture_default_str(),
+      cmd->add_option("--replay", o->replay_file, "Also write the bout's replay to this file"),
+  };
   cmd->add_flag("--json", o->json, "Print the result as one JSON object");
-  cmd->add_option("--replay", o->replay_file, "Also write the bout's replay to this file");
+  o->remote.top_server = &ctx.server;
+  cmd->add_option("--server", o->remote.server,
+                  "With a bout id: the server URL (else $SODASUMO_SERVER, else " + std::string(default_server) + ")");
   cmd->callback([o, &ctx] { ctx.action = [o, &ctx] { return run_bout_command(*o, ctx); }; });
 }
 

@@ -11,10 +11,11 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   CLI::App app{"SodaSumo: sumo wrestling for SodaConstructor creatures", "sodasumo"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "sodasumo 0.1.0");
-  context ctx{&out, &err, {}};
+  context ctx{&out, &err, {}, {}};
   add_bout_command(app, ctx);
   add_model_commands(app, ctx);
   add_replay_command(app, ctx);
+  add_client_commands(app, ctx);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {

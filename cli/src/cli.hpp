@@ -12,6 +12,7 @@ enum exit_code : int {
   bad_input = 1,   // a model or replay was refused, or validate found a bad file
   usage = 2,       // the command line itself is wrong
   io_error = 3,    // a file could not be read or written
+  server_error = 4,  // the tournament server could not be reached, or failed (5xx)
 };
 
 int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err);

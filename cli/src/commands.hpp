@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <iosfwd>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
@@ -13,10 +14,14 @@ struct context {
   std::ostream* out;
   std::ostream* err;
   std::function<int()> action;
+  std::string server;  // `sodasumo --server URL COMMAND`, for the client commands
 };
 
 void add_bout_command(CLI::App& app, context& ctx);
 void add_model_commands(CLI::App& app, context& ctx);  // validate, info
 void add_replay_command(CLI::App& app, context& ctx);
+// register, upload, models, ladder, challenge, retire (bout ID and replay ID
+// -o FILE are the remote forms of the commands above).
+void add_client_commands(CLI::App& app, context& ctx);
 
 }  // namespace soda::cli

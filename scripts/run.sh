@@ -1,11 +1,15 @@
 #!/usr/bin/env bash
-# Sets up, builds (Release) and runs the demo: validates the project's own
-# models, then plays a small round-robin among them and writes a replay and a
-# picture of the best bout to out/.
+# Sets up, builds (Release) and runs the tournament server on
+# http://127.0.0.1:8080 with the project's own models uploaded by the house
+# account and the ladder running. The database is ./sodasumo.db (kept between
+# runs; SODASUMO_DB changes it). Ctrl-C stops it cleanly.
+# Extra arguments go to sodasumo-server (see docs/server.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 bash scripts/setup.sh
 cmake --preset release >/dev/null
-cmake --build --preset release
-exec bash scripts/demo.sh build/release/cli/sodasumo
+cmake --build --preset release --target sodasumo-server sodasumo
+echo "run: serving on http://${SODASUMO_LISTEN:-127.0.0.1:8080} (try: curl http://127.0.0.1:8080/api/ladder," \
+     "or build/release/cli/sodasumo ladder)" >&2
+exec build/release/server/sodasumo-server --seed-models models "$@"

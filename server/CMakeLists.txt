@@ -51,7 +51,7 @@ target_link_libraries(sodasumo_server_lib
   PUBLIC soda_common Boost::headers Boost::url SQLiteCpp nlohmann_json::nlohmann_json
          spdlog::spdlog CLI11::CLI11 Threads::Threads OpenSSL::Crypto
   PRIVATE soda_warnings)
-target_compile_definitions(sodasumo_server_lib PUBLIC BOOST_ASIO_NO_DEPRECATED BOOST_BEAST_USE_STD_STRING_VIEW)
+target_compile_definitions(sodasumo_server_lib PUBLIC BOOST_ASIO_NO_DEPRECATED)
 
 add_executable(sodasumo-server main.cpp)
 target_link_libraries(sodasumo-server PRIVATE sodasumo_server_lib soda_warnings)

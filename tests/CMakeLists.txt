@@ -39,12 +39,14 @@ if(SODA_BUILD_SERVER)
     server/api_test.cpp
     server/crash_test.cpp
     server/openapi_test.cpp
+    server/cli_e2e_test.cpp
   )
   target_link_libraries(server_tests PRIVATE sodasumo_server_lib soda_warnings GTest::gtest_main)
   target_compile_definitions(server_tests PRIVATE
     SODA_PROJECT_MODELS="${CMAKE_SOURCE_DIR}/models"
     SODA_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-    SODA_SERVER_BINARY="$<TARGET_FILE:sodasumo-server>")
-  add_dependencies(server_tests sodasumo-server)
+    SODA_SERVER_BINARY="$<TARGET_FILE:sodasumo-server>"
+    SODA_CLI_BINARY="$<TARGET_FILE:sodasumo>")
+  add_dependencies(server_tests sodasumo-server sodasumo)
   gtest_discover_tests(server_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endif()

@@ -675,7 +675,7 @@ void add_client_commands(CLI::App& app, context& ctx) {
   CLI::App* m = app.add_subcommand("models", "List the server's models, or show one with its recent bouts");
   m->add_option("id", models->id, "Show this model in detail");
   m->add_option("--offset", models->offset, "Skip this many")->check(CLI::NonNegativeNumber)->capture_default_str();
-  m->add_option("--limit", models->limit, "Show at most this many")->check(CLI::Range(1, 1000))->capture_default_str();
+  m->add_option("--limit", models->limit, "Show at most this many")->check(CLI::Range(1, 200))->capture_default_str();
   add_server_option(m, models->remote, ctx);
   m->callback([models, &ctx] {
     ctx.action = [models, &ctx] { return guarded(models->remote, [&] { return run_models(*models, ctx); }); };
@@ -684,7 +684,7 @@ void add_client_commands(CLI::App& app, context& ctx) {
   auto ladder = std::make_shared<list_options>();
   CLI::App* l = app.add_subcommand("ladder", "Show the ladder: rank, rating, record, name, owner");
   l->add_option("--offset", ladder->offset, "Skip this many")->check(CLI::NonNegativeNumber)->capture_default_str();
-  l->add_option("--limit", ladder->limit, "Show at most this many")->check(CLI::Range(1, 1000))->capture_default_str();
+  l->add_option("--limit", ladder->limit, "Show at most this many")->check(CLI::Range(1, 200))->capture_default_str();
   add_server_option(l, ladder->remote, ctx);
   l->callback([ladder, &ctx] {
     ctx.action = [ladder, &ctx] { return guarded(ladder->remote, [&] { return run_ladder(*ladder, ctx); }); };

@@ -50,11 +50,13 @@ reply error_reply(const request& req, beast_http::status status, std::string_vie
 }
 
 reply unauthorized_reply(const request& req) {
+  const bool sent = !std::string_view(req[beast_http::field::authorization]).empty();
   nlohmann::json body{
       {"error",
        {{"code", "unauthorized"},
-        {"message", "this needs an API token: send 'Authorization: Bearer <token>' "
-                    "(POST /api/accounts gives you one)"}}}};
+        {"message", sent ? "the API token is not valid"
+                         : "this needs an API token: send 'Authorization: Bearer <token>' "
+                           "(POST /api/accounts gives you one)"}}}};
   auto res = base(req.version(), req.keep_alive(), beast_http::status::unauthorized,
                   "application/json", body.dump());
   res.set(beast_http::field::www_authenticate, "Bearer");

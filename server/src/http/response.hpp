@@ -39,7 +39,7 @@ reply text_reply(const request& req, beast_http::status status, std::string body
                  std::string_view content_type);
 reply error_reply(const request& req, beast_http::status status, std::string_view code,
                   std::string message, nlohmann::json extra = nlohmann::json::object());
-// 401 with WWW-Authenticate: Bearer.
+// 401 with WWW-Authenticate: Bearer; the message tells a missing token from a wrong one.
 reply unauthorized_reply(const request& req);
 
 // For errors found before a request was read in full (the connection closes after).

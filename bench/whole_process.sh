@@ -8,6 +8,11 @@
 # Models come from SODA_SHARED_MODELS, default ../shared/models. hyperfine's
 # JSON exports and the CLI's own output land in BUILD_DIR/whole_process/.
 # SODA_BENCH_RUNS sets the minimum number of timed runs (default 20).
+# SODA_BASELINE_CLI, if set, is another sodasumo (say, a build of the tree
+# before a change) timed in the same hyperfine invocation as this one, pair by
+# pair, so that both see the same load on a shared machine: compare the two
+# medians of one invocation, not figures from different times. The start-up
+# floor (`sodasumo --version`, and the baseline's) is timed first, the same way.
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -25,7 +30,17 @@ if [[ ! -x $cli ]]; then
   echo "no CLI at $cli; build it first: cmake --build $build" >&2
   exit 1
 fi
+baseline=${SODA_BASELINE_CLI:-}
+if [[ -n $baseline && ! -x $baseline ]]; then
+  echo "SODA_BASELINE_CLI=$baseline is not executable" >&2
+  exit 1
+fi
 mkdir -p "$out"
+
+# -N: no intermediate shell, so the figure is the process and nothing else.
+floor=(--command-name "sodasumo --version" "$cli --version")
+[[ -n $baseline ]] && floor+=(--command-name "baseline --version" "$baseline --version")
+hyperfine -N --warmup 3 --min-runs "$runs" --export-json "$out/start-up.hyperfine.json" "${floor[@]}"
 
 # left right java_ms: the 2008 engine, one process per bout, no flips.
 pairs=(
@@ -47,12 +62,16 @@ for p in "${pairs[@]}"; do
   "$cli" bout "$left" "$right" --left as-saved --right as-saved --json >"$out/$name.bout.json"
   jq -e '.frames == 3001' "$out/$name.bout.json" >/dev/null ||
     { echo "$name: the CLI did not report a 3001-frame bout" >&2; exit 1; }
-  # -N: no intermediate shell, so the figure is the process and nothing else.
-  hyperfine -N --warmup 3 --min-runs "$runs" --export-json "$out/$name.hyperfine.json" \
-    --command-name "$name" \
-    "$cli bout $left $right --left as-saved --right as-saved --json"
+  args=(--command-name "$name" "$cli bout $left $right --left as-saved --right as-saved --json")
+  [[ -n $baseline ]] &&
+    args+=(--command-name "$name (baseline)" "$baseline bout $left $right --left as-saved --right as-saved --json")
+  hyperfine -N --warmup 3 --min-runs "$runs" --export-json "$out/$name.hyperfine.json" "${args[@]}"
   rows+=("$name $java_ms $(jq -r '.results[0] | "\(.median) \(.mean) \(.stddev) \(.min) \(.max) \(.times | length)"' \
     "$out/$name.hyperfine.json")")
+  if [[ -n $baseline ]]; then
+    rows+=("$name(baseline) $java_ms $(jq -r '.results[1] | "\(.median) \(.mean) \(.stddev) \(.min) \(.max) \(.times | length)"' \
+      "$out/$name.hyperfine.json")")
+  fi
 done
 
 echo

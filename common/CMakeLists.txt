@@ -7,6 +7,7 @@ add_library(soda_common STATIC
   src/bout.cpp
   src/classic/body.cpp
   src/classic/broad_phase.cpp
+  src/classic/link_forces.cpp
   src/classic/simulation.cpp
   src/box_grid.cpp
   src/pair_cache.cpp

@@ -19,6 +19,17 @@ bool pair_cache::fits(const classic::body& b, const std::vector<aabb>& ref) {
   return ok;
 }
 
+bool pair_cache::inside(const std::vector<aabb>& boxes, const std::vector<aabb>& ref) {
+  if (ref.size() != boxes.size()) return false;
+  bool ok = true;
+  for (std::size_t i = 0; i < boxes.size(); ++i) {
+    const aabb& b = boxes[i];
+    const aabb& r = ref[i];
+    ok &= (b.min_x >= r.min_x) & (b.max_x <= r.max_x) & (b.min_y >= r.min_y) & (b.max_y <= r.max_y);
+  }
+  return ok;
+}
+
 void pair_cache::reference(const classic::body& b, std::vector<aabb>& ref) {
   ref.resize(b.size());
   for (std::size_t i = 0; i < b.size(); ++i)
@@ -29,6 +40,12 @@ void pair_cache::reference(const classic::body& b, std::vector<aabb>& ref) {
 bool pair_cache::holds(const classic::body& masses, const classic::body& links, pair_reach reach) const {
   const std::size_t n_links = links.springs.size() + links.muscles.size();
   return built_ && reach == reach_ && n_links == n_links_ && fits(masses, mass_ref_) && fits(links, link_end_ref_);
+}
+
+bool pair_cache::holds(const std::vector<aabb>& mass_boxes, const std::vector<aabb>& link_end_boxes,
+                       std::size_t n_links, pair_reach reach) const {
+  return built_ && reach == reach_ && n_links == n_links_ && inside(mass_boxes, mass_ref_) &&
+         inside(link_end_boxes, link_end_ref_);
 }
 
 bool pair_cache::update(const classic::body& masses, const classic::body& links, pair_reach reach) {
@@ -46,7 +63,6 @@ void pair_cache::rebuild(const classic::body& masses, const classic::body& links
   start_.assign(masses.size() + 1, 0);
   items_.clear();
   listed_.clear();
-  axis_aligned_.clear();
   if (masses.size() == 0 || n_links_ == 0) return;
 
   bool finite = true;
@@ -62,7 +78,6 @@ void pair_cache::rebuild(const classic::body& masses, const classic::body& links
       items_.insert(items_.end(), listed_.begin(), listed_.end());
       start_[m + 1] = static_cast<std::uint32_t>(items_.size());
     }
-    axis_aligned_ = listed_;
     return;
   }
 
@@ -81,9 +96,6 @@ void pair_cache::rebuild(const classic::body& masses, const classic::body& links
     aabb& b = link_boxes_[i];
     b = {std::min(pa.min_x, pb.min_x), std::max(pa.max_x, pb.max_x), std::min(pa.min_y, pb.min_y),
          std::max(pa.max_y, pb.max_y)};
-    const bool x_meet = pa.min_x <= pb.max_x && pb.min_x <= pa.max_x;
-    const bool y_meet = pa.min_y <= pb.max_y && pb.min_y <= pa.max_y;
-    if (x_meet || y_meet) axis_aligned_.push_back(static_cast<std::uint32_t>(i));
     // Links out of reach of every mass stay out of the grid.
     include_[i] = b.min_y <= e.max_y && b.max_y >= e.min_y && b.max_x >= e.min_x && (!bounded || b.min_x <= e.max_x);
   }
@@ -96,12 +108,21 @@ void pair_cache::rebuild(const classic::body& masses, const classic::body& links
       grid_.query(mb, scratch_);
     else
       grid_.query_right_of(mb.min_x, mb.min_y, mb.max_y, scratch_);
+    // Most of what the grid returns fails the exact test, unpredictably:
+    // every index is written and only those that pass are kept.
     const std::size_t first = items_.size();
+    items_.resize(first + scratch_.size());
+    std::uint32_t* kept = items_.data() + first;
+    std::size_t n = 0;
     for (const std::uint32_t i : scratch_) {
       const aabb& b = link_boxes_[i];
-      if (b.max_x >= mb.min_x && b.min_y <= mb.max_y && b.max_y >= mb.min_y && (!bounded || b.min_x <= mb.max_x))
-        items_.push_back(i), mark_[i] = 1;
+      const bool meets = (b.max_x >= mb.min_x) & (b.min_y <= mb.max_y) & (b.max_y >= mb.min_y) &
+                         (!bounded | (b.min_x <= mb.max_x));
+      kept[n] = i;
+      n += meets;
+      mark_[i] |= static_cast<char>(meets);
     }
+    items_.resize(first + n);
     std::sort(items_.begin() + static_cast<std::ptrdiff_t>(first), items_.end());
     start_[m + 1] = static_cast<std::uint32_t>(items_.size());
   }

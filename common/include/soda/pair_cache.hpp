@@ -34,24 +34,29 @@ class pair_cache {
  public:
   // Makes links_of() answer for the current positions of both bodies,
   // rebuilding only when some coordinate left its reference box. True when
-  // it rebuilt (listed() and maybe_axis_aligned() changed).
+  // it rebuilt (listed() changed).
   bool update(const classic::body& masses, const classic::body& links, pair_reach reach);
 
   // Whether the lists answer for the current positions as they are.
   bool holds(const classic::body& masses, const classic::body& links, pair_reach reach) const;
+  // The same, from per-mass boxes of both positions (x, old_x by y, old_y)
+  // that hold no NaN: a box inside its reference box means both positions are.
+  bool holds(const std::vector<aabb>& mass_boxes, const std::vector<aabb>& link_end_boxes, std::size_t n_links,
+             pair_reach reach) const;
+
+  // Rebuilds the lists for the current positions, whether or not they hold.
+  void rebuild(const classic::body& masses, const classic::body& links, pair_reach reach);
 
   // Candidate links of mass m, in index order.
   std::span<const std::uint32_t> links_of(std::size_t m) const {
     return {items_.data() + start_[m], items_.data() + start_[m + 1]};
   }
 
+  // Entries over all lists.
+  std::size_t total_listed() const { return items_.size(); }
+
   // Links in some mass's list, in index order.
   std::span<const std::uint32_t> listed() const { return listed_; }
-
-  // Links that may be vertical or horizontal while the lists hold (the x, or
-  // the y, reference ranges of their ends meet; otherwise no end coordinate
-  // can equal the other's), in index order.
-  std::span<const std::uint32_t> maybe_axis_aligned() const { return axis_aligned_; }
 
   // Half the margin: how far a coordinate may drift before a rebuild. The
   // lists are exact for any value; this only trades rebuilds for list length
@@ -60,8 +65,8 @@ class pair_cache {
 
  private:
   static bool fits(const classic::body& b, const std::vector<aabb>& ref);
+  static bool inside(const std::vector<aabb>& boxes, const std::vector<aabb>& ref);
   static void reference(const classic::body& b, std::vector<aabb>& ref);
-  void rebuild(const classic::body& masses, const classic::body& links, pair_reach reach);
 
   bool built_ = false;
   pair_reach reach_ = pair_reach::bounded;
@@ -71,7 +76,7 @@ class pair_cache {
   std::vector<char> include_;
   box_grid grid_;
   std::vector<std::uint32_t> start_{0}, items_, scratch_;
-  std::vector<std::uint32_t> listed_, axis_aligned_;
+  std::vector<std::uint32_t> listed_;
   std::vector<char> mark_;
 };
 

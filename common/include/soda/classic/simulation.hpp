@@ -15,6 +15,7 @@
 #include "soda/classic/broad_phase.hpp"
 #include "soda/classic/detection.hpp"
 #include "soda/classic/first_contact.hpp"
+#include "soda/classic/link_forces.hpp"
 #include "soda/swept_pairs.hpp"
 
 namespace soda::classic {
@@ -49,19 +50,19 @@ class simulation {
 
  private:
   void collide();
-  void count_tunnelling();
+  void count_tunnelling(bool recorded);
   template <mass_side Side>
   void collide_masses(body& masses, body& links);
 
   body left_, right_;
+  link_forces left_forces_, right_forces_;
   bool solo_;
   bool use_broad_phase_;
   int frame_ = 0;
   int tunnelled_ = 0;
   first_contact_tracker contact_;
 
-  // One per direction: each keeps its own sort order from frame to frame.
-  broad_phase left_masses_broad_, right_masses_broad_;
+  broad_phase broad_;
   mass_boxes left_boxes_, right_boxes_;
   std::vector<hit_event>* hits_ = nullptr;
 };

@@ -52,6 +52,10 @@ target_link_libraries(sodasumo_server_lib
          spdlog::spdlog CLI11::CLI11 Threads::Threads OpenSSL::Crypto
   PRIVATE soda_warnings)
 target_compile_definitions(sodasumo_server_lib PUBLIC BOOST_ASIO_NO_DEPRECATED)
+# Beast, Asio and nlohmann::json dominate the compile time of every server file.
+target_precompile_headers(sodasumo_server_lib PRIVATE
+  <boost/asio.hpp> <boost/beast/core.hpp> <boost/beast/http.hpp> <nlohmann/json.hpp>
+  <spdlog/spdlog.h>)
 
 add_executable(sodasumo-server main.cpp)
 target_link_libraries(sodasumo-server PRIVATE sodasumo_server_lib soda_warnings)

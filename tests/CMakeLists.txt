@@ -48,5 +48,8 @@ if(SODA_BUILD_SERVER)
     SODA_SERVER_BINARY="$<TARGET_FILE:sodasumo-server>"
     SODA_CLI_BINARY="$<TARGET_FILE:sodasumo>")
   add_dependencies(server_tests sodasumo-server sodasumo)
+  target_precompile_headers(server_tests PRIVATE
+    <boost/asio.hpp> <boost/beast/core.hpp> <boost/beast/http.hpp> <nlohmann/json.hpp>
+    <gtest/gtest.h>)
   gtest_discover_tests(server_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endif()

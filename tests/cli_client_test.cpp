@@ -36,19 +36,8 @@ namespace bhttp = boost::beast::http;
 using tcp = asio::ip::tcp;
 using nlohmann::json;
 
-struct result {
-  int code;
-  std::string out, err;
-};
-
-result sodasumo(std::vector<std::string> args) {
-  args.insert(args.begin(), "sodasumo");
-  std::vector<const char*> argv;
-  for (const auto& a : args) argv.push_back(a.c_str());
-  std::ostringstream out, err;
-  const int code = cli::run(static_cast<int>(argv.size()), argv.data(), out, err);
-  return {code, out.str(), err.str()};
-}
+using result = test::cli_result;
+using test::sodasumo;
 
 // ---- a throwaway HTTP peer ------------------------------------------------------
 

@@ -16,19 +16,8 @@
 namespace soda {
 namespace {
 
-struct result {
-  int code;
-  std::string out, err;
-};
-
-result sodasumo(std::vector<std::string> args) {
-  args.insert(args.begin(), "sodasumo");
-  std::vector<const char*> argv;
-  for (const auto& a : args) argv.push_back(a.c_str());
-  std::ostringstream out, err;
-  const int code = cli::run(static_cast<int>(argv.size()), argv.data(), out, err);
-  return {code, out.str(), err.str()};
-}
+using result = test::cli_result;
+using test::sodasumo;
 
 std::string model_path(const std::string& name) {
   const auto names = test::project_model_names();

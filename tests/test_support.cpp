@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "cli.hpp"
 #include "soda/model_xml.hpp"
 
 namespace soda::test {
@@ -55,5 +56,14 @@ model project_model(const std::string& name) { return load_or_die(project_models
 
 std::vector<std::string> shared_model_names() { return names_in(shared_models_dir()); }
 std::vector<std::string> project_model_names() { return names_in(project_models_dir()); }
+
+cli_result sodasumo(std::vector<std::string> args) {
+  args.insert(args.begin(), "sodasumo");
+  std::vector<const char*> argv;
+  for (const auto& a : args) argv.push_back(a.c_str());
+  std::ostringstream out, err;
+  const int code = cli::run(static_cast<int>(argv.size()), argv.data(), out, err);
+  return {code, out.str(), err.str()};
+}
 
 }  // namespace soda::test

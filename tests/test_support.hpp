@@ -25,6 +25,13 @@ model load_or_die(const std::filesystem::path& p);
 model shared_model(const std::string& name);  // "daintywalker" -> ../shared/models/daintywalker.xml
 model project_model(const std::string& name);
 
+// The CLI in-process, as `sodasumo ARGS...` would run.
+struct cli_result {
+  int code = 0;
+  std::string out, err;
+};
+cli_result sodasumo(std::vector<std::string> args);
+
 // The 14 real models, by name, sorted.
 std::vector<std::string> shared_model_names();
 std::vector<std::string> project_model_names();

@@ -15,13 +15,6 @@ namespace {
 
 using namespace soda::test;
 
-std::string read_text(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // A model that differs from `base` only in one mass's position: a new creature.
 std::string variant(const std::string& base, int n) {
   auto m = soda::load_model(base).value();

@@ -18,13 +18,6 @@ namespace {
 
 using namespace soda::test;
 
-std::string read_text(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 int count(SQLite::Database& db, const std::string& sql) { return db.execAndGet(sql).getInt(); }
 
 // The ladder's invariants, checked straight on the file.

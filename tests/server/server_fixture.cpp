@@ -82,6 +82,13 @@ std::filesystem::path project_model_path(const std::string& name) {
   return std::filesystem::path(SODA_PROJECT_MODELS) / (name + ".xml");
 }
 
+std::string read_text(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
 server_process::server_process(const std::filesystem::path& db, std::vector<std::string> extra) {
   const auto dir = db.parent_path();
   const auto port_file = dir / ("port-" + std::to_string(std::random_device{}()));

@@ -52,6 +52,7 @@ http_result upload(unsigned short port, const std::string& token, const std::str
 bool wait_for(const std::function<bool()>& done, double seconds);
 
 std::filesystem::path project_model_path(const std::string& name);
+std::string read_text(const std::filesystem::path& p);
 
 // The server binary as a child process.
 class server_process {

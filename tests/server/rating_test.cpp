@@ -41,8 +41,8 @@ TEST(Glicko2, DeviationStaysWithinItsBounds) {
 TEST(Matchmaker, PicksTheMostUncertainIdleModelAndTheClosestOpponent) {
   using soda::server::ladder::candidate;
   std::vector<candidate> c = {
-      {1, 1500, 100, false, {}}, {2, 1600, 300, false, {}}, {3, 1620, 80, false, {}},
-      {4, 1900, 50, false, {}},  {5, 1601, 350, true, {}},
+      {1, 1500, 100, false, 0, {}}, {2, 1600, 300, false, 0, {}}, {3, 1620, 80, false, 0, {}},
+      {4, 1900, 50, false, 0, {}},  {5, 1601, 350, true, 0, {}},
   };
   auto m = soda::server::ladder::next_match(c);
   ASSERT_TRUE(m);
@@ -53,15 +53,25 @@ TEST(Matchmaker, PicksTheMostUncertainIdleModelAndTheClosestOpponent) {
 TEST(Matchmaker, AvoidsRepeats) {
   using soda::server::ladder::candidate;
   std::vector<candidate> c = {
-      {1, 1500, 300, false, {2, 2, 7}}, {2, 1510, 100, false, {}}, {3, 1700, 100, false, {}}};
+      {1, 1500, 300, false, 0, {2, 2, 7}}, {2, 1510, 100, false, 0, {}}, {3, 1700, 100, false, 0, {}}};
   auto m = soda::server::ladder::next_match(c);
   ASSERT_TRUE(m);
   EXPECT_EQ(m->second, 3);  // 200 points away beats 10 away plus two recent meetings (300)
 }
 
+TEST(Matchmaker, ARunawayLeaderDoesNotHogThePool) {
+  using soda::server::ladder::candidate;
+  // The leader's deviation stays highest, but it has played most of the recent matches.
+  std::vector<candidate> c = {{1, 2400, 100, false, 9, {}}, {2, 1500, 85, false, 2, {}},
+                              {3, 1450, 80, false, 1, {}}};
+  EXPECT_EQ(soda::server::ladder::most_needed(c)->id, 3);
+  c[0].recent_matches = 0;
+  EXPECT_EQ(soda::server::ladder::most_needed(c)->id, 1);
+}
+
 TEST(Matchmaker, NeedsTwoIdleModels) {
   using soda::server::ladder::candidate;
-  std::vector<candidate> c = {{1, 1500, 300, false, {}}, {2, 1500, 300, true, {}}};
+  std::vector<candidate> c = {{1, 1500, 300, false, 0, {}}, {2, 1500, 300, true, 0, {}}};
   EXPECT_FALSE(soda::server::ladder::next_match(c));
   EXPECT_FALSE(soda::server::ladder::next_match({}));
 }

@@ -5,16 +5,23 @@
 
 namespace soda::server::ladder {
 
-std::optional<std::pair<std::int64_t, std::int64_t>> next_match(std::span<const candidate> models,
-                                                                const matchmaking_parameters& p) {
+const candidate* most_needed(std::span<const candidate> models, const matchmaking_parameters& p) {
   const candidate* first = nullptr;
+  double best_need = 0;
   for (const candidate& c : models) {
     if (c.busy) continue;
-    if (!first || c.deviation > first->deviation ||
-        (c.deviation == first->deviation && c.id < first->id)) {
+    const double need = c.deviation - p.recent_penalty * c.recent_matches;
+    if (!first || need > best_need || (need == best_need && c.id < first->id)) {
       first = &c;
+      best_need = need;
     }
   }
+  return first;
+}
+
+std::optional<std::pair<std::int64_t, std::int64_t>> next_match(std::span<const candidate> models,
+                                                                const matchmaking_parameters& p) {
+  const candidate* first = most_needed(models, p);
   if (!first) return std::nullopt;
 
   const candidate* best = nullptr;

@@ -16,6 +16,7 @@ struct candidate {
   double rating = 1500;
   double deviation = 350;
   bool busy = false;  // already in a pending match
+  int recent_matches = 0;  // appearances among the ladder's latest matches
   std::vector<std::int64_t> recent_opponents;  // newest first
 };
 
@@ -24,9 +25,17 @@ struct matchmaking_parameters {
   // opponents, in rating points: twice in the last few matches outweighs a
   // 300-point gap.
   double repeat_penalty = 150;
+  // Deviation points a model gives up per recent match when the next match
+  // is chosen: without it a runaway leader, whose lopsided wins barely
+  // shrink its deviation, would be picked again and again.
+  double recent_penalty = 15;
 };
 
-// The next ladder match: the idle model whose rating is least certain, against
+// The idle model that most needs a match: the largest deviation, less
+// recent_penalty per recent match. Null when every model is busy.
+const candidate* most_needed(std::span<const candidate> models, const matchmaking_parameters& p = {});
+
+// The next ladder match: the idle model most_needed() picks, against
 // the idle model closest to it in rating once repeats are penalised. Nothing
 // when fewer than two models are idle.
 std::optional<std::pair<std::int64_t, std::int64_t>> next_match(

@@ -1,5 +1,7 @@
 #include "storage/store.hpp"
 
+#include <unordered_map>
+
 #include <SQLiteCpp/Statement.h>
 #include <SQLiteCpp/Transaction.h>
 
@@ -387,13 +389,25 @@ std::vector<ladder::candidate> store::candidates() {
               "SELECT m.id, m.rating, m.deviation, EXISTS (SELECT 1 FROM matches x WHERE "
               "x.status = 'pending' AND (x.a_id = m.id OR x.b_id = m.id)) "
               "FROM models m WHERE m.retired IS NULL ORDER BY m.id");
+  std::unordered_map<row_id, std::size_t> index;
   while (q.executeStep()) {
     ladder::candidate c;
     c.id = q.getColumn(0).getInt64();
     c.rating = q.getColumn(1).getDouble();
     c.deviation = q.getColumn(2).getDouble();
     c.busy = q.getColumn(3).getInt() != 0;
+    index.emplace(c.id, out.size());
     out.push_back(std::move(c));
+  }
+  // "Recent" is the latest two matches per active model, ladder-wide.
+  Statement recent(db_, "SELECT a_id, b_id FROM matches WHERE status <> 'void' ORDER BY id DESC LIMIT ?");
+  recent.bind(1, static_cast<std::int64_t>(2 * out.size()));
+  while (recent.executeStep()) {
+    for (int side = 0; side < 2; ++side) {
+      if (auto it = index.find(recent.getColumn(side).getInt64()); it != index.end()) {
+        ++out[it->second].recent_matches;
+      }
+    }
   }
   return out;
 }
@@ -411,16 +425,14 @@ int store::top_up_ladder(int pending_target) {
                      "SELECT CASE WHEN a_id = ?1 THEN b_id ELSE a_id END FROM matches "
                      "WHERE (a_id = ?1 OR b_id = ?1) AND status <> 'void' ORDER BY id DESC LIMIT 6");
     while (pending < pending_target) {
-      // Only the most uncertain idle model needs its history; find it first.
-      ladder::candidate* first = nullptr;
-      for (auto& c : models) {
-        if (!c.busy && (!first || c.deviation > first->deviation)) first = &c;
-      }
-      if (!first) break;
-      first->recent_opponents.clear();
+      // Only the model the matchmaker starts from needs its history.
+      const auto* pick = ladder::most_needed(models, settings_.matchmaking);
+      if (!pick) break;
+      auto& first = models[static_cast<std::size_t>(pick - models.data())];
+      first.recent_opponents.clear();
       recent.reset();
-      recent.bind(1, first->id);
-      while (recent.executeStep()) first->recent_opponents.push_back(recent.getColumn(0).getInt64());
+      recent.bind(1, first.id);
+      while (recent.executeStep()) first.recent_opponents.push_back(recent.getColumn(0).getInt64());
       const auto pair = ladder::next_match(models, settings_.matchmaking);
       if (!pair) break;
       book_match("ladder", pair->first, pair->second, priority_ladder);

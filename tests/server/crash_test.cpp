@@ -53,37 +53,48 @@ void expect_consistent_ladder(const std::filesystem::path& db_path, bool stopped
 TEST(Crash, KillNineInTheMiddleOfBoutsLosesNoResultAndWritesNoneTwice) {
   temp_dir dir;
   const auto db = dir.path() / "crash.db";
-  constexpr int bouts = 6;
+  constexpr int bouts = 8;
   std::vector<int> ids;
   {
     server_process server(db, {"--workers", "1", "--no-ladder", "--placement-matches", "0"});
     const auto token = register_account(server.port(), "alice");
     const auto a = upload(server.port(), token, read_text(project_model_path("inchworm"))).json()["id"];
     const auto b = upload(server.port(), token, read_text(project_model_path("caterpillar"))).json()["id"];
+    // The longest bouts there are, so a kill lands inside one, not between two.
     for (int i = 0; i < bouts; ++i) {
       const auto r = http_post(server.port(), "/api/bouts",
-                               nlohmann::json{{"left", a}, {"right", b}, {"seconds", 90}}.dump(),
+                               nlohmann::json{{"left", a}, {"right", b}, {"seconds", 600}}.dump(),
                                bearer(token));
       ASSERT_EQ(r.status, 202u) << r.body;
       ids.push_back(r.json()["id"].get<int>());
     }
-    // Kill it while a bout is running, after at least one has finished.
+    server.kill(SIGKILL);
+    server.wait();
+  }
+  // Kill the server while a bout runs. The kill can still land in the
+  // microseconds between two bouts, so try up to three times.
+  std::set<int> interrupted;
+  for (int attempt = 0; attempt < 3 && interrupted.empty(); ++attempt) {
+    server_process server(db, {"--workers", "1", "--no-ladder"});
     ASSERT_TRUE(wait_for(
         [&] {
-          return http_get(server.port(), "/api/bouts/" + std::to_string(ids[0])).json()["status"] == "done" &&
-                 http_get(server.port(), "/healthz").json()["running"] == 1;
+          const auto list = http_get(server.port(), "/api/bouts?limit=50").json()["bouts"];
+          int done = 0;
+          bool running = false;
+          for (const auto& bout : list) {
+            done += bout["status"] == "done";
+            running = running || bout["status"] == "running";
+          }
+          return done > attempt && running;
         },
-        120));
+        300));
     server.kill(SIGKILL);
     EXPECT_EQ(server.wait(), 128 + SIGKILL);
-  }
-  std::set<int> interrupted;
-  {
     SQLite::Database raw(db.string());
     SQLite::Statement q(raw, "SELECT id FROM bouts WHERE status = 'running'");
     while (q.executeStep()) interrupted.insert(q.getColumn(0).getInt());
   }
-  EXPECT_EQ(interrupted.size(), 1u);
+  ASSERT_EQ(interrupted.size(), 1u);
 
   server_process again(db, {"--workers", "2", "--no-ladder"});
   ASSERT_TRUE(wait_for(

@@ -16,9 +16,6 @@ reply bad_parameter_reply(const request& req, const bad_parameter& p) {
   return error_reply(req, status::bad_request, "bad_parameter", p.message, {{"where", p.where}});
 }
 
-int count_springs(const soda::model& m) { return static_cast<int>(m.springs.size()); }
-int count_muscles(const soda::model& m) { return static_cast<int>(m.muscles.size()); }
-
 }  // namespace
 
 void api::upload_model(const request& req, const route_match& m, responder respond) const {
@@ -57,8 +54,8 @@ void api::upload_model(const request& req, const route_match& m, responder respo
   nm.xml = req.body();
   nm.hash = canonical_hash(*loaded);
   nm.masses = static_cast<int>(loaded->masses.size());
-  nm.springs = count_springs(*loaded);
-  nm.muscles = count_muscles(*loaded);
+  nm.springs = static_cast<int>(loaded->springs.size());
+  nm.muscles = static_cast<int>(loaded->muscles.size());
 
   auto outcome = s_.store.insert_model(nm, s_.settings.upload_quota);
   if (auto* refusal = std::get_if<storage::upload_refusal>(&outcome)) {

@@ -332,6 +332,26 @@ TEST_F(ApiTest, SlowAndOversizedHeadersAreCutOffWithoutHurtingOthers) {
   s.read_some(boost::asio::buffer(buf), ec);
   EXPECT_EQ(ec, boost::asio::error::eof);
 
+  // A refused body is drained, not reset: the client that is still sending
+  // its 2 MiB after our 413 went out reads the 413 rather than a broken pipe.
+  {
+    boost::asio::ip::tcp::socket up(ioc);
+    up.connect({boost::asio::ip::make_address("127.0.0.1"), port});
+    const std::size_t size = 2u << 20;
+    boost::asio::write(up, boost::asio::buffer("POST /api/models HTTP/1.1\r\nHost: x\r\n"
+                                               "Content-Length: " + std::to_string(size) +
+                                               "\r\n\r\n"));
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    boost::system::error_code wec;
+    boost::asio::write(up, boost::asio::buffer(std::string(size, ' ')), wec);
+    EXPECT_FALSE(wec) << wec.message();
+    std::string got;
+    boost::system::error_code rec;
+    boost::asio::read(up, boost::asio::dynamic_buffer(got), rec);
+    EXPECT_EQ(rec, boost::asio::error::eof) << rec.message();
+    EXPECT_EQ(got.rfind("HTTP/1.1 413", 0), 0u) << got.substr(0, 200);
+  }
+
   header_map big;
   big["X-Big"] = std::string(10000, 'a');
   const auto r = http_get(port, "/healthz", big);

@@ -77,9 +77,30 @@ void http_session::on_write(bool keep_alive, beast::error_code ec, std::size_t) 
   do_read();
 }
 
+// A lingering close, as nginx does it: after our half-close, read and drop
+// what the client is still sending (the rest of a refused 1 MiB body, say)
+// for a short while. Closing at once with unread bytes makes the kernel send
+// an RST, and the client then sees a broken pipe instead of our 413.
 void http_session::do_close() {
   beast::error_code ec;
   stream_.socket().shutdown(net::ip::tcp::socket::shutdown_send, ec);
+  if (ec) return;
+  stream_.expires_after(linger_timeout);
+  do_linger();
+}
+
+void http_session::do_linger() {
+  stream_.async_read_some(
+      net::buffer(linger_buffer_),
+      [self = shared_from_this()](beast::error_code ec, std::size_t bytes) {
+        self->lingered_ += bytes;
+        if (ec || self->lingered_ > linger_max_bytes) {
+          beast::error_code ignored;
+          self->stream_.socket().close(ignored);
+          return;
+        }
+        self->do_linger();
+      });
 }
 
 }  // namespace soda::server::http

@@ -5,6 +5,7 @@
 // touched there. One request in flight per connection; keep-alive loops.
 #pragma once
 
+#include <array>
 #include <chrono>
 #include <memory>
 #include <optional>
@@ -35,6 +36,10 @@ class http_session : public std::enable_shared_from_this<http_session> {
   void send(reply r);
   void on_write(bool keep_alive, boost::beast::error_code ec, std::size_t bytes);
   void do_close();
+  void do_linger();
+
+  static constexpr std::chrono::seconds linger_timeout{2};
+  static constexpr std::size_t linger_max_bytes = 4 << 20;
 
   boost::beast::tcp_stream stream_;
   boost::beast::flat_buffer buffer_;
@@ -45,6 +50,8 @@ class http_session : public std::enable_shared_from_this<http_session> {
   session_limits limits_;
   std::size_t route_ = 0;
   std::chrono::steady_clock::time_point started_;
+  std::array<char, 16 * 1024> linger_buffer_;
+  std::size_t lingered_ = 0;
 };
 
 }  // namespace soda::server::http

@@ -137,6 +137,14 @@ record_kind replay_encoder::append_frame(const frame_view& v, std::vector<std::u
   return kind;
 }
 
+void append_keyframe_record(int frame, std::span<const std::int64_t> quantized,
+                            std::vector<std::uint8_t>& out) {
+  std::vector<std::uint8_t> body;
+  w::put_varint(body, static_cast<std::uint64_t>(frame));
+  for (const std::int64_t q : quantized) w::put_zigzag(body, q);
+  put_record(out, record_kind::keyframe, body);
+}
+
 void replay_encoder::append_trailer(const bout_result& r, std::vector<std::uint8_t>& out) const {
   if (frame_ != header_.frames || r.frames != header_.frames)
     refuse("trailer after frame " + std::to_string(frame_) + " for a result of " +

@@ -157,6 +157,8 @@ class replay_encoder {
                                       std::vector<std::uint8_t>& file);
 
   std::uint64_t saturated() const { return saturated_; }
+  // The quantized positions of the last frame appended (frame 0 before any).
+  std::span<const std::int64_t> last_quantized() const { return previous_; }
 
  private:
   replay_header header_;
@@ -189,6 +191,12 @@ class replay_recorder : public frame_sink {
   bool complete_ = false;
 };
 
+// A keyframe record for `frame` from quantized positions (record order). A
+// live stream may hold a keyframe for any frame (section 8): a server sends
+// one to a viewer who has to skip ahead.
+void append_keyframe_record(int frame, std::span<const std::int64_t> quantized,
+                            std::vector<std::uint8_t>& out);
+
 // ---- Decoding -------------------------------------------------------------
 
 // Size of the message at the start of `bytes`, from its length fields alone,
@@ -211,6 +219,7 @@ class replay_stream_decoder {
   frame_positions positions() const;
   void positions_into(std::vector<double>& out) const;  // appends, record order
   const std::optional<replay_result>& result() const { return result_; }
+  std::span<const std::int64_t> quantized() const { return q_; }  // of frame()
 
  private:
   friend class replay_reader;

@@ -9,7 +9,7 @@ info:
     Writes need `Authorization: Bearer <token>` (POST /api/accounts gives a token once).
     Limits (flags in docs/server.md): request body 1 MiB, headers 8 KiB, 30 s to read a
     request; models as docs/models.md; 20 uploads per account per hour; 20 queued
-    challenges per account; pages of at most 200.
+    challenges per account; pages of at most 200; leagues as docs/leagues.md.
 servers:
   - url: http://127.0.0.1:8080
 components:
@@ -160,6 +160,8 @@ components:
         match: {type: integer, nullable: true}
         leg: {type: integer, nullable: true}
         status: {type: string, enum: [queued, running, done, failed]}
+        live: {type: boolean, description: "broadcast at real-time pace; its result is withheld until the broadcast ends"}
+        viewers: {type: integer, description: "only while it is being broadcast: WebSocket viewers watching it"}
         left: {$ref: '#/components/schemas/Side'}
         right: {$ref: '#/components/schemas/Side'}
         ruleset: {type: string, enum: [classic, arena]}
@@ -177,6 +179,88 @@ components:
           allOf: [{$ref: '#/components/schemas/Result'}]
           nullable: true
         error: {type: string, nullable: true}
+    League:
+      type: object
+      description: One season of a league (docs/leagues.md)
+      properties:
+        id: {type: integer}
+        name: {type: string}
+        owner: {$ref: '#/components/schemas/Owner'}
+        ruleset: {type: string, enum: [classic, arena]}
+        seconds: {type: integer}
+        start_at: {type: string, format: date-time}
+        round_interval: {type: integer, description: seconds}
+        recurrence: {type: string, enum: [none, daily, weekly]}
+        max_entries: {type: integer}
+        entry_count: {type: integer}
+        status: {type: string, enum: [open, running, done, cancelled]}
+        reason: {type: string, nullable: true, description: why the season was cancelled}
+        season: {type: integer}
+        series: {type: integer, description: id of the first season}
+        previous: {type: integer, nullable: true}
+        next: {type: integer, nullable: true}
+        rounds: {type: integer, description: 0 until the season starts}
+        current_round: {type: integer, description: the last round whose bouts exist}
+        next_round_due: {type: string, format: date-time, nullable: true}
+        created: {type: string, format: date-time}
+        started: {type: string, format: date-time, nullable: true}
+        finished: {type: string, format: date-time, nullable: true}
+        url: {type: string}
+    LeagueEntry:
+      type: object
+      properties:
+        model: {$ref: '#/components/schemas/Side'}
+        owner: {$ref: '#/components/schemas/Owner'}
+        entered: {type: string, format: date-time}
+        retired: {type: boolean}
+        league: {type: integer, description: only in the answer to POST .../entries}
+    LeagueDetail:
+      allOf:
+        - {$ref: '#/components/schemas/League'}
+        - type: object
+          properties:
+            entries:
+              type: array
+              items: {$ref: '#/components/schemas/LeagueEntry'}
+            schedule:
+              type: array
+              items:
+                type: object
+                properties:
+                  round: {type: integer}
+                  due: {type: string, format: date-time}
+                  status: {type: string, enum: [scheduled, playing, done]}
+                  fixtures:
+                    type: array
+                    items:
+                      type: object
+                      properties:
+                        id: {type: integer}
+                        left: {$ref: '#/components/schemas/Side'}
+                        right: {$ref: '#/components/schemas/Side'}
+                        bout: {type: integer, nullable: true}
+                        status: {type: string, enum: [scheduled, queued, running, done, failed]}
+                        result:
+                          type: object
+                          nullable: true
+                          properties:
+                            score: {type: integer, description: left's points minus right's}
+                            winner: {type: string, enum: [left, right, draw]}
+            standings:
+              type: array
+              items:
+                type: object
+                properties:
+                  rank: {type: integer}
+                  model: {$ref: '#/components/schemas/Side'}
+                  played: {type: integer}
+                  wins: {type: integer}
+                  draws: {type: integer}
+                  losses: {type: integer}
+                  points: {type: integer, description: 3 a win, 1 a draw}
+                  head_to_head: {type: integer}
+                  sonneborn_berger: {type: number}
+                  score_difference: {type: integer}
 paths:
   /healthz:
     get:
@@ -378,6 +462,7 @@ paths:
                   properties:
                     left: {type: string, enum: [as-saved, inverted, mirrored, auto], default: auto}
                     right: {type: string, enum: [as-saved, inverted, mirrored, auto], default: auto}
+                live: {type: boolean, default: false, description: "broadcast it at real-time pace on /api/bouts/{id}/live (docs/live.md)"}
       responses:
         '202':
           description: Queued
@@ -438,3 +523,120 @@ paths:
         '404': {$ref: '#/components/responses/error'}
         '409': {$ref: '#/components/responses/error'}
         '500': {$ref: '#/components/responses/error'}
+  /api/bouts/{id}/live:
+    get:
+      summary: "WebSocket: the bout live, or as a replay once finished (messages in docs/live.md)"
+      description: >
+        Send Upgrade: websocket. Binary messages are replay-format messages (header, records,
+        trailer); text messages are JSON control messages (waiting, bout, skipped, result, error).
+        A bout that is being broadcast shows status running and result null everywhere until its
+        broadcast ends.
+      parameters:
+        - {$ref: '#/components/parameters/id'}
+        - name: speed
+          in: query
+          description: playback speed of a finished bout
+          schema: {type: number, minimum: 0.25, maximum: 16, default: 1}
+      responses:
+        '101': {description: Switching to the WebSocket protocol}
+        '400': {$ref: '#/components/responses/error'}
+        '404': {$ref: '#/components/responses/error'}
+        '426': {$ref: '#/components/responses/error'}
+        '503': {$ref: '#/components/responses/error'}
+  /api/tv:
+    get:
+      summary: "WebSocket: the TV channel, one bout after another (docs/live.md)"
+      responses:
+        '101': {description: Switching to the WebSocket protocol}
+        '426': {$ref: '#/components/responses/error'}
+        '503': {$ref: '#/components/responses/error'}
+  /api/leagues:
+    post:
+      summary: Create a league season (a double round robin); limits in docs/leagues.md
+      security: [{bearer: []}]
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              type: object
+              required: [name, start_at]
+              properties:
+                name: {type: string, minLength: 1, maxLength: 64}
+                ruleset: {type: string, enum: [classic, arena], description: default the server's}
+                seconds: {type: integer, minimum: 1, maximum: 300, default: 60}
+                start_at: {type: string, format: date-time, description: "ISO 8601 UTC, not in the past (60 s grace), at most a year ahead"}
+                round_interval: {type: integer, description: "seconds, from --min-round-interval to 604800; default 3600 or the minimum if larger"}
+                recurrence: {type: string, enum: [none, daily, weekly], default: none}
+                max_entries: {type: integer, minimum: 2, maximum: 64, default: 16}
+      responses:
+        '201':
+          description: Created
+          headers:
+            Location: {schema: {type: string}}
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/League'}
+        '400': {$ref: '#/components/responses/error'}
+        '401': {$ref: '#/components/responses/error'}
+        '403': {$ref: '#/components/responses/error'}
+        '409': {$ref: '#/components/responses/error'}
+    get:
+      summary: League seasons, newest first
+      parameters:
+        - name: status
+          in: query
+          schema: {type: string, enum: [open, running, done, cancelled]}
+        - $ref: '#/components/parameters/offset'
+        - $ref: '#/components/parameters/limit'
+      responses:
+        '200':
+          description: A page of seasons
+          content:
+            application/json:
+              schema:
+                type: object
+                properties:
+                  leagues:
+                    type: array
+                    items: {$ref: '#/components/schemas/League'}
+                  total: {type: integer}
+                  offset: {type: integer}
+                  limit: {type: integer}
+        '400': {$ref: '#/components/responses/error'}
+  /api/leagues/{id}:
+    get:
+      summary: A season with its entries, schedule, fixtures and standings
+      parameters: [{$ref: '#/components/parameters/id'}]
+      responses:
+        '200':
+          description: The season
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/LeagueDetail'}
+        '404': {$ref: '#/components/responses/error'}
+  /api/leagues/{id}/entries:
+    post:
+      summary: Enter one of your models before the season starts
+      security: [{bearer: []}]
+      parameters: [{$ref: '#/components/parameters/id'}]
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              type: object
+              required: [model_id]
+              properties:
+                model_id: {type: integer}
+      responses:
+        '201':
+          description: Entered
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/LeagueEntry'}
+        '400': {$ref: '#/components/responses/error'}
+        '401': {$ref: '#/components/responses/error'}
+        '403': {$ref: '#/components/responses/error'}
+        '404': {$ref: '#/components/responses/error'}
+        '409': {$ref: '#/components/responses/error'}

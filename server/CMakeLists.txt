@@ -28,8 +28,13 @@ add_library(sodasumo_server_lib STATIC
   src/rating/glicko2.cpp
   src/storage/database.cpp
   src/storage/store.cpp
+  src/storage/store_leagues.cpp
   src/ladder/matchmaker.cpp
   src/ladder/ladder_cache.cpp
+  src/leagues/round_robin.cpp
+  src/leagues/standings.cpp
+  src/leagues/utc_time.cpp
+  src/leagues/league_scheduler.cpp
   src/bouts/model_cache.cpp
   src/bouts/bout_runner.cpp
   src/bouts/worker_pool.cpp
@@ -42,7 +47,14 @@ add_library(sodasumo_server_lib STATIC
   src/http/api_accounts.cpp
   src/http/api_models.cpp
   src/http/api_bouts.cpp
+  src/http/api_leagues.cpp
   src/http/api_ops.cpp
+  src/http/api_live.cpp
+  src/http/websocket_session.cpp
+  src/live/frame_tape.cpp
+  src/live/broadcast.cpp
+  src/live/tv_channel.cpp
+  src/live/live_service.cpp
   src/http/http_session.cpp
   src/http/listener.cpp
 )
@@ -54,7 +66,8 @@ target_link_libraries(sodasumo_server_lib
 target_compile_definitions(sodasumo_server_lib PUBLIC BOOST_ASIO_NO_DEPRECATED)
 # Beast, Asio and nlohmann::json dominate the compile time of every server file.
 target_precompile_headers(sodasumo_server_lib PRIVATE
-  <boost/asio.hpp> <boost/beast/core.hpp> <boost/beast/http.hpp> <nlohmann/json.hpp>
+  <boost/asio.hpp> <boost/beast/core.hpp> <boost/beast/http.hpp> <boost/beast/websocket.hpp>
+  <nlohmann/json.hpp>
   <spdlog/spdlog.h>)
 
 add_executable(sodasumo-server main.cpp)

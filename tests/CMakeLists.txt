@@ -33,6 +33,8 @@ set_tests_properties(cli.unknown_command PROPERTIES WILL_FAIL TRUE)
 if(SODA_BUILD_SERVER)
   add_executable(server_tests
     server/test_http.cpp
+    server/test_websocket.cpp
+    server/live_test.cpp
     server/server_fixture.cpp
     server/rating_test.cpp
     server/store_test.cpp
@@ -40,6 +42,10 @@ if(SODA_BUILD_SERVER)
     server/crash_test.cpp
     server/openapi_test.cpp
     server/cli_e2e_test.cpp
+    server/league_schedule_test.cpp
+    server/league_test.cpp
+    server/league_crash_test.cpp
+    server/league_cli_test.cpp
   )
   target_link_libraries(server_tests PRIVATE sodasumo_server_lib soda_warnings GTest::gtest_main)
   target_compile_definitions(server_tests PRIVATE
@@ -49,7 +55,7 @@ if(SODA_BUILD_SERVER)
     SODA_CLI_BINARY="$<TARGET_FILE:sodasumo>")
   add_dependencies(server_tests sodasumo-server sodasumo)
   target_precompile_headers(server_tests PRIVATE
-    <boost/asio.hpp> <boost/beast/core.hpp> <boost/beast/http.hpp> <nlohmann/json.hpp>
-    <gtest/gtest.h>)
+    <boost/asio.hpp> <boost/beast/core.hpp> <boost/beast/http.hpp> <boost/beast/websocket.hpp>
+    <nlohmann/json.hpp> <gtest/gtest.h>)
   gtest_discover_tests(server_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endif()

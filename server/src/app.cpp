@@ -46,14 +46,20 @@ app::app(config c)
       models_(store_),
       pool_(store_, models_, metrics_,
             {config_.resolved_workers(), config_.ladder, 0},
-            [this](const storage::bout_record&, bool match_completed) {
+            [this](const storage::bout_record& bout, bool match_completed) {
               if (match_completed) ladder_.invalidate();
+              live_.on_stored(bout);
+              if (bout.spec.kind == "league") leagues_.notify();
             }),
+      leagues_(store_, [this] { pool_.wake(); }),
       replay_cache_(config_.replay_cache_bytes),
       replays_(store_, models_, pool_, replay_cache_),
-      api_({config_, store_, ladder_, pool_, replays_, metrics_}),
       ioc_(config_.resolved_io_threads()),
-      signals_(ioc_) {
+      live_(ioc_, store_, replays_, metrics_, {config_.max_live_bouts, config_.max_viewers}),
+      api_({config_, store_, ladder_, pool_, replays_, metrics_, live_}),
+      signals_(ioc_),
+      stop_timer_(ioc_) {
+  pool_.set_broadcaster(&live_);
   if (const int n = store_.requeue_running(); n > 0) {
     spdlog::info("{} bouts left running by the last process are back in the queue", n);
   }
@@ -75,6 +81,7 @@ app::app(config c)
 app::~app() {
   stop();
   if (stopper_.joinable()) stopper_.join();
+  leagues_.stop();
   pool_.stop();
 }
 
@@ -120,6 +127,7 @@ int app::run(bool handle_signals) {
     });
   }
   pool_.start();
+  leagues_.start();
   listener_->run();
   spdlog::info("sodasumo-server listening on {}:{} ({} workers, {} IO threads, {} ladder)",
                listener_->local_endpoint().address().to_string(), port_,
@@ -141,10 +149,19 @@ void app::stop() {
     listener_->stop();
     // Waiting for the workers blocks, so it happens off the IO threads.
     stopper_ = std::thread([this] {
+      // No new league bouts for workers that are stopping.
+      leagues_.stop();
+      // Broadcasts store their results now; workers that finish a live bout
+      // after this store it straight away.
+      live_.stop();
       pool_.stop();
+      // A moment for viewers' close frames to go out before the IO threads end.
       net::post(ioc_, [this] {
-        signals_.cancel();
-        ioc_.stop();
+        stop_timer_.expires_after(std::chrono::milliseconds(300));
+        stop_timer_.async_wait([this](const boost::system::error_code&) {
+          signals_.cancel();
+          ioc_.stop();
+        });
       });
     });
   });

@@ -2,8 +2,9 @@
 // the listener, wired in dependency order and torn down in reverse. Tests run
 // it in-process; main.cpp runs it until SIGINT or SIGTERM.
 //
-// Shutdown: stop accepting, let each worker finish the bout in its hands (or
-// a later start puts it back in the queue), then stop the IO threads. Exit 0.
+// Shutdown: stop accepting, stop the league scheduler (so no league bouts are
+// queued for stopping workers), let each worker finish the bout in its hands
+// (or a later start puts it back in the queue), then stop the IO threads. Exit 0.
 #pragma once
 
 #include <memory>
@@ -12,6 +13,7 @@
 
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/signal_set.hpp>
+#include <boost/asio/steady_timer.hpp>
 
 #include "bouts/model_cache.hpp"
 #include "bouts/replay_cache.hpp"
@@ -21,6 +23,8 @@
 #include "http/api.hpp"
 #include "http/listener.hpp"
 #include "ladder/ladder_cache.hpp"
+#include "leagues/league_scheduler.hpp"
+#include "live/live_service.hpp"
 #include "metrics.hpp"
 #include "storage/store.hpp"
 
@@ -53,12 +57,15 @@ class app {
   ladder::ladder_cache ladder_;
   bouts::model_cache models_;
   bouts::worker_pool pool_;
+  leagues::league_scheduler leagues_;
   bouts::replay_cache replay_cache_;
   bouts::replay_service replays_;
-  http::api api_;
   boost::asio::io_context ioc_;
+  live::live_service live_;
+  http::api api_;
   std::shared_ptr<http::listener> listener_;
   boost::asio::signal_set signals_;
+  boost::asio::steady_timer stop_timer_;
   unsigned short port_ = 0;
   std::once_flag stopping_;
   std::thread stopper_;

@@ -79,6 +79,24 @@ std::optional<config> parse_config(int argc, const char* const* argv, int& exit_
       ->envname("SODASUMO_MAX_QUEUED_CHALLENGES")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
+  app.add_option("--max-live-bouts", c.max_live_bouts, "Bouts broadcast live at once")
+      ->envname("SODASUMO_MAX_LIVE_BOUTS")
+      ->check(CLI::Range(1, 10000))
+      ->capture_default_str();
+  app.add_option("--max-viewers", c.max_viewers, "WebSocket viewers at once")
+      ->envname("SODASUMO_MAX_VIEWERS")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  app.add_option("--min-round-interval", c.min_round_interval,
+                 "Shortest round interval a league may have, in seconds")
+      ->envname("SODASUMO_MIN_ROUND_INTERVAL")
+      ->check(CLI::Range(0, 7 * 86400))
+      ->capture_default_str();
+  app.add_option("--max-leagues-per-account", c.max_leagues_per_account,
+                 "Open or running leagues an account may have")
+      ->envname("SODASUMO_MAX_LEAGUES_PER_ACCOUNT")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
   app.add_option("--request-timeout", request_timeout,
                  "Seconds allowed to read a request or write a response")
       ->envname("SODASUMO_REQUEST_TIMEOUT")

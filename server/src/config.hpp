@@ -27,6 +27,10 @@ struct config {
   storage::ladder_settings ladder_settings;
   storage::upload_quota upload_quota;
   int max_queued_challenges = 20;  // per account, queued or running
+  int max_live_bouts = 64;         // broadcast at once (docs/live.md)
+  int max_viewers = 10000;         // WebSocket viewers at once
+  int min_round_interval = 60;  // seconds: the shortest round interval a league may have
+  int max_leagues_per_account = 5;  // open or running
 
   std::size_t max_body_bytes = 1 << 20;   // = the loader's file limit
   std::size_t max_header_bytes = 8 * 1024;

@@ -62,6 +62,7 @@ nlohmann::json bout_json(const storage::bout_record& b) {
           {"match", or_null(b.match_id)},
           {"leg", or_null(b.leg)},
           {"status", b.status},
+          {"live", b.spec.live},
           {"left", {{"id", b.spec.left_id}, {"name", b.left_name}}},
           {"right", {{"id", b.spec.right_id}, {"name", b.right_name}}},
           {"ruleset", b.spec.ruleset},

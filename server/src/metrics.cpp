@@ -101,6 +101,12 @@ std::string metrics::render(const gauges& g) const {
   line("# HELP sodasumo_websocket_viewers WebSocket viewers connected now.");
   line("# TYPE sodasumo_websocket_viewers gauge");
   line(fmt::format("sodasumo_websocket_viewers {}", viewers_.load(std::memory_order_relaxed)));
+  line("# HELP sodasumo_live_bouts Bouts being broadcast now.");
+  line("# TYPE sodasumo_live_bouts gauge");
+  line(fmt::format("sodasumo_live_bouts {}", live_bouts_.load(std::memory_order_relaxed)));
+  line("# HELP sodasumo_viewer_skips_total Times a slow viewer's queued frames were dropped.");
+  line("# TYPE sodasumo_viewer_skips_total counter");
+  line(fmt::format("sodasumo_viewer_skips_total {}", skips_.load(std::memory_order_relaxed)));
   return out;
 }
 

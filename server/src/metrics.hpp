@@ -25,6 +25,9 @@ class metrics {
   void record_bout(std::string_view kind, bool done, std::chrono::duration<double> wall,
                    int simulated_seconds);
   void add_viewers(int delta) { viewers_.fetch_add(delta, std::memory_order_relaxed); }
+  void add_live_bouts(int delta) { live_bouts_.fetch_add(delta, std::memory_order_relaxed); }
+  // A slow viewer's queued frames were dropped (it resumes at a keyframe).
+  void record_skip() { skips_.fetch_add(1, std::memory_order_relaxed); }
 
   struct gauges {
     int queue_depth = 0;
@@ -33,8 +36,9 @@ class metrics {
   std::string render(const gauges& g) const;
 
  private:
-  static constexpr std::array<unsigned, 21> statuses = {
-      101, 200, 201, 202, 204, 206, 304, 400, 401, 403, 404, 405, 409, 410, 413, 415, 422, 429, 431, 500, 503};
+  static constexpr std::array<unsigned, 22> statuses = {101, 200, 201, 202, 204, 206, 304, 400,
+                                                        401, 403, 404, 405, 409, 410, 413, 415,
+                                                        422, 426, 429, 431, 500, 503};
   static constexpr std::array<double, 12> bounds = {0.0001, 0.00025, 0.0005, 0.001, 0.0025, 0.005,
                                                     0.01,   0.025,   0.05,   0.1,   0.5,    2.5};
   struct route_counters {
@@ -51,6 +55,8 @@ class metrics {
   std::array<std::atomic<std::uint64_t>, kinds.size()> bout_micros_{};
   std::array<std::atomic<std::uint64_t>, kinds.size()> simulated_seconds_{};
   std::atomic<int> viewers_{0};
+  std::atomic<int> live_bouts_{0};
+  std::atomic<std::uint64_t> skips_{0};
 };
 
 }  // namespace soda::server

@@ -94,39 +94,70 @@ void worker_pool::work() {
 }
 
 bool worker_pool::run_one_bout() {
-  auto bout = store_.claim_next_bout();
+  const bool live_ok = broadcaster_ != nullptr && broadcaster_->has_room();
+  auto bout = store_.claim_next_bout(live_ok);
   if (!bout) return false;
   ++running_;
   const auto started = std::chrono::steady_clock::now();
-  bool done = false;
-  bool match_completed = false;
+  std::optional<storage::stored_result> stored;
+  std::string error;
+  std::optional<live::frame_tape> tape;
   try {
     const auto left = models_.get(bout->spec.left_id);
     const auto right = models_.get(bout->spec.right_id);
-    const auto result = play(bout->spec, *left, *right);
-    const auto stored = to_stored(result);
-    const auto outcome = store_.finish_bout(bout->id, stored, std::string(engine_version));
-    if (outcome) {
-      done = true;
-      match_completed = outcome->match_completed.has_value();
-      bout->status = "done";
-      bout->result = stored;
+    if (bout->spec.live && broadcaster_ != nullptr) {
+      live::tape_recorder recorder;
+      stored = to_stored(play(bout->spec, *left, *right, &recorder));
+      tape = recorder.take();
     } else {
-      spdlog::warn("bout {}: finished elsewhere; this result was not stored", bout->id);
+      stored = to_stored(play(bout->spec, *left, *right));
     }
   } catch (const std::exception& e) {
-    spdlog::error("bout {} failed: {}", bout->id, e.what());
-    store_.fail_bout(bout->id, e.what());
-    bout->status = "failed";
-    bout->error = e.what();
+    error = e.what();
   }
   const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - started;
   --running_;
-  metrics_.record_bout(bout->spec.kind, done, wall, bout->spec.seconds);
-  spdlog::debug("bout {} ({} {} v {}) {} in {:.1f} ms", bout->id, bout->spec.kind, bout->left_name,
-                bout->right_name, bout->status, wall.count() * 1e3);
-  if (on_result_) on_result_(*bout, match_completed);
+  if (stored && tape) {
+    spdlog::debug("bout {} ({} v {}) played in {:.1f} ms; broadcasting", bout->id, bout->left_name,
+                  bout->right_name, wall.count() * 1e3);
+    broadcaster_->start(*bout, std::move(*tape), [this, b = *bout, stored, wall]() mutable {
+      post([this, b = std::move(b), stored, wall]() mutable { settle(std::move(b), stored, {}, wall); });
+    });
+    return true;
+  }
+  settle(std::move(*bout), stored, std::move(error), wall);
   return true;
+}
+
+void worker_pool::settle(storage::bout_record bout, std::optional<storage::stored_result> stored,
+                         std::string error, std::chrono::duration<double> wall) {
+  bool done = false;
+  bool match_completed = false;
+  try {
+    if (stored) {
+      const auto outcome = store_.finish_bout(bout.id, *stored, std::string(engine_version));
+      if (outcome) {
+        done = true;
+        match_completed = outcome->match_completed.has_value();
+        bout.status = "done";
+        bout.result = stored;
+      } else {
+        spdlog::warn("bout {}: finished elsewhere; this result was not stored", bout.id);
+      }
+    } else {
+      spdlog::error("bout {} failed: {}", bout.id, error);
+      store_.fail_bout(bout.id, error);
+      bout.status = "failed";
+      bout.error = error;
+    }
+  } catch (const std::exception& e) {
+    spdlog::error("bout {}: cannot store its result: {}", bout.id, e.what());
+    return;
+  }
+  metrics_.record_bout(bout.spec.kind, done, wall, bout.spec.seconds);
+  spdlog::debug("bout {} ({} {} v {}) {} in {:.1f} ms", bout.id, bout.spec.kind, bout.left_name,
+                bout.right_name, bout.status, wall.count() * 1e3);
+  if (on_result_) on_result_(bout, match_completed);
 }
 
 }  // namespace soda::server::bouts

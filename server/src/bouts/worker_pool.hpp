@@ -10,13 +10,17 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <deque>
 #include <functional>
 #include <mutex>
+#include <optional>
+#include <string>
 #include <thread>
 #include <vector>
 
+#include "bouts/broadcaster.hpp"
 #include "bouts/model_cache.hpp"
 #include "metrics.hpp"
 #include "storage/store.hpp"
@@ -40,6 +44,8 @@ class worker_pool {
   worker_pool(const worker_pool&) = delete;
   worker_pool& operator=(const worker_pool&) = delete;
 
+  // Where live bouts go; without one they are played straight. Set before start().
+  void set_broadcaster(broadcaster* b) { broadcaster_ = b; }
   void start();
   // Idempotent; blocks until every worker has finished its current bout.
   void stop();
@@ -53,12 +59,16 @@ class worker_pool {
  private:
   void work();
   bool run_one_bout();
+  // Stores a played bout's result (or its failure) and tells the listener.
+  void settle(storage::bout_record bout, std::optional<storage::stored_result> stored,
+              std::string error, std::chrono::duration<double> wall);
 
   storage::store& store_;
   model_cache& models_;
   metrics& metrics_;
   pool_settings settings_;
   result_listener on_result_;
+  broadcaster* broadcaster_ = nullptr;
 
   std::mutex mutex_;
   std::condition_variable cv_;

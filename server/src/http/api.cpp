@@ -29,6 +29,12 @@ constexpr route_spec route_table[] = {
     {verb::get, "/api/bouts"},
     {verb::get, "/api/bouts/{id}"},
     {verb::get, "/api/bouts/{id}/replay"},
+    {verb::get, "/api/bouts/{id}/live"},
+    {verb::get, "/api/tv"},
+    {verb::post, "/api/leagues"},
+    {verb::get, "/api/leagues"},
+    {verb::get, "/api/leagues/{id}"},
+    {verb::post, "/api/leagues/{id}/entries"},
 };
 
 }  // namespace
@@ -50,7 +56,8 @@ void api::add_routes() {
       &self::healthz,     &self::get_metrics, &self::create_account, &self::me,
       &self::upload_model, &self::list_models, &self::get_model,     &self::get_model_xml,
       &self::retire_model, &self::get_ladder,  &self::create_bout,    &self::list_bouts,
-      &self::get_bout,     &self::get_replay,
+      &self::get_bout,     &self::get_replay,  &self::live_bout,      &self::tv,
+      &self::create_league, &self::list_leagues, &self::get_league, &self::enter_league,
   };
   static_assert(std::size(handlers) == std::size(route_table));
   for (std::size_t i = 0; i < std::size(route_table); ++i) {

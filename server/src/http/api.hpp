@@ -7,12 +7,15 @@
 #include <atomic>
 #include <optional>
 #include <string>
+#include <variant>
 
 #include "bouts/replay_service.hpp"
 #include "bouts/worker_pool.hpp"
 #include "config.hpp"
 #include "http/router.hpp"
+#include "http/websocket_session.hpp"
 #include "ladder/ladder_cache.hpp"
+#include "live/live_service.hpp"
 #include "metrics.hpp"
 #include "storage/store.hpp"
 
@@ -25,6 +28,7 @@ struct services {
   bouts::worker_pool& pool;
   bouts::replay_service& replays;
   server::metrics& stats;
+  live::live_service& live;
 };
 
 // Who made a request: an account, the admin, or both unknown (no token).
@@ -43,6 +47,10 @@ class api {
   // Dispatches: unknown paths get 404, known paths with another method 405.
   void handle(const request& req, const route_match& m, responder respond) const;
   void set_stopping() { stopping_ = true; }
+  // A WebSocket upgrade request: what it asks to watch (the viewer is then
+  // admitted), or the HTTP error to answer instead.
+  std::variant<watch_target, reply> websocket_target(const request& req, const route_match& m) const;
+  live::live_service& live() const { return s_.live; }
 
  private:
   void add_routes();
@@ -63,6 +71,14 @@ class api {
   void get_bout(const request&, const route_match&, responder) const;
   void list_bouts(const request&, const route_match&, responder) const;
   void get_replay(const request&, const route_match&, responder) const;
+  // api_live.cpp (a plain GET; the upgrade goes through websocket_target)
+  void live_bout(const request&, const route_match&, responder) const;
+  void tv(const request&, const route_match&, responder) const;
+  // api_leagues.cpp
+  void create_league(const request&, const route_match&, responder) const;
+  void list_leagues(const request&, const route_match&, responder) const;
+  void get_league(const request&, const route_match&, responder) const;
+  void enter_league(const request&, const route_match&, responder) const;
   // api_ops.cpp
   void healthz(const request&, const route_match&, responder) const;
   void get_metrics(const request&, const route_match&, responder) const;

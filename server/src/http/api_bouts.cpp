@@ -73,6 +73,10 @@ void api::create_bout(const request& req, const route_match&, responder respond)
       (std::string_view(side) == "left" ? spec.left_dir : spec.right_dir) = d->get<std::string>();
     }
   }
+  if (auto it = body.find("live"); it != body.end()) {
+    if (!it->is_boolean()) return respond(bad_field(req, "live", "live must be true or false"));
+    spec.live = it->get<bool>();
+  }
   if (who->account &&
       s_.store.queued_challenges(who->account->id) >= s_.settings.max_queued_challenges) {
     auto res = error_response(req, status::too_many_requests, "rate_limited",
@@ -98,7 +102,9 @@ void api::get_bout(const request& req, const route_match& m, responder respond) 
     return respond(error_reply(req, status::not_found, "not_found",
                                "there is no bout " + m.params.at(0)));
   }
-  respond(json_reply(req, status::ok, bout_json(*bout)));
+  auto j = bout_json(*bout);
+  if (const auto viewers = s_.live.viewers_of(bout->id)) j["viewers"] = *viewers;
+  respond(json_reply(req, status::ok, j));
 }
 
 void api::list_bouts(const request& req, const route_match& m, responder respond) const {

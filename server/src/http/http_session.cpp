@@ -2,7 +2,10 @@
 
 #include <boost/asio/dispatch.hpp>
 #include <boost/asio/post.hpp>
+#include <boost/beast/websocket.hpp>
 #include <spdlog/spdlog.h>
+
+#include "http/websocket_session.hpp"
 
 namespace soda::server::http {
 
@@ -55,6 +58,15 @@ void http_session::on_read(beast::error_code ec, std::size_t) {
   req_ = parser_->release();
   const auto match = api_.routes().find(req_.method(), req_.target());
   route_ = match.found ? match.index : stats_.route_count();
+  if (beast::websocket::is_upgrade(req_)) {
+    auto target = api_.websocket_target(req_, match);
+    if (auto* refused = std::get_if<reply>(&target)) return send(std::move(*refused));
+    stats_.record_request(route_, 101, std::chrono::steady_clock::now() - started_);
+    std::make_shared<websocket_session>(stream_.release_socket(), api_.live(), stats_,
+                                        std::get<watch_target>(target))
+        ->run(std::move(req_));
+    return;
+  }
   auto self = shared_from_this();
   api_.handle(req_, match, [self](reply r) {
     net::post(self->stream_.get_executor(),

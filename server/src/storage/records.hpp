@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace soda::server::storage {
 
@@ -54,6 +55,7 @@ struct bout_spec {
   int seconds = 60;
   std::string left_dir = "auto", right_dir = "auto";
   std::optional<row_id> requested_by;
+  bool live = false;  // broadcast at real-time pace, result withheld until it ends
 };
 
 struct stored_result {
@@ -105,6 +107,76 @@ struct ladder_row {
   rating_state rating;
   int matches = 0, wins = 0, draws = 0, losses = 0;
   bool provisional = false;  // placement matches still to play
+};
+
+// ---- leagues (docs/leagues.md)
+
+// A season as its creator asked for it; the handler has checked the limits.
+struct new_league {
+  row_id owner_id = 0;
+  std::string name;
+  std::string ruleset = "arena";
+  int seconds = 60;
+  std::string start_at;  // stored form (leagues::format_utc)
+  int round_interval = 3600;  // seconds
+  std::string recurrence = "none";  // none | daily | weekly
+  int max_entries = 16;
+};
+
+struct league_record {
+  row_id id = 0;
+  row_id owner_id = 0;
+  std::string owner_name;
+  std::string name;
+  std::string ruleset;
+  int seconds = 0;
+  std::string start_at;
+  int round_interval = 0;
+  std::string recurrence;
+  int max_entries = 0;
+  row_id series_id = 0;
+  std::optional<row_id> previous_id, next_id;
+  int season = 1;
+  std::string status;  // open | running | done | cancelled
+  std::optional<std::string> reason;
+  int rounds = 0;         // 0 until the season starts
+  int current_round = 0;  // the last round whose bouts exist
+  int entries = 0;
+  std::optional<std::string> next_round_due;  // open: start_at; running: the next round's
+  std::string created;
+  std::optional<std::string> started, finished;
+};
+
+struct league_entry {
+  row_id model_id = 0;
+  std::string model_name;
+  row_id owner_id = 0;
+  std::string owner_name;
+  std::string entered;
+  bool retired = false;
+};
+
+struct league_fixture {
+  row_id id = 0;
+  int round = 0;
+  row_id left_id = 0, right_id = 0;
+  std::string left_name, right_name;
+  std::optional<row_id> bout_id;
+  std::optional<std::string> bout_status;  // the bout's, once it exists
+  std::optional<int> score;                // left's points minus right's, once done
+  std::optional<std::string> winner;
+};
+
+struct league_round {
+  int round = 0;
+  std::string due;
+};
+
+struct league_detail {
+  league_record league;
+  std::vector<league_entry> entries;
+  std::vector<league_round> rounds;
+  std::vector<league_fixture> fixtures;  // by round, then id
 };
 
 }  // namespace soda::server::storage

@@ -61,7 +61,7 @@ constexpr const char* bout_columns =
     "b.ruleset, b.seconds, b.left_dir, b.right_dir, b.requested_by, b.status, b.attempts, "
     "b.created, b.started, b.finished, b.engine_version, b.score, b.winner, b.frames, "
     "b.contact_frame, b.contact_x, b.trajectory_hash, b.left_inverted, b.left_mirrored, "
-    "b.right_inverted, b.right_mirrored, b.tunnelled, b.error "
+    "b.right_inverted, b.right_mirrored, b.tunnelled, b.error, b.live "
     "FROM bouts b JOIN models l ON l.id = b.left_id JOIN models r ON r.id = b.right_id";
 
 bout_record read_bout(Statement& q) {
@@ -102,6 +102,7 @@ bout_record read_bout(Statement& q) {
     b.result = r;
   }
   b.error = opt_text(q.getColumn(31));
+  b.spec.live = q.getColumn(32).getInt() != 0;
   return b;
 }
 
@@ -551,7 +552,7 @@ row_id store::enqueue_bout(const bout_spec& s, int priority) {
   std::scoped_lock lock(mutex_);
   Statement q(db_,
               "INSERT INTO bouts(kind, priority, left_id, right_id, ruleset, seconds, left_dir, "
-              "right_dir, requested_by) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)");
+              "right_dir, requested_by, live) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
   q.bind(1, s.kind);
   q.bind(2, priority);
   q.bind(3, s.left_id);
@@ -561,6 +562,7 @@ row_id store::enqueue_bout(const bout_spec& s, int priority) {
   q.bind(7, s.left_dir);
   q.bind(8, s.right_dir);
   bind_optional(q, 9, s.requested_by);
+  q.bind(10, s.live ? 1 : 0);
   q.exec();
   return db_.getLastInsertRowid();
 }
@@ -593,6 +595,22 @@ std::vector<bout_record> store::bouts(std::optional<row_id> model_id, int limit)
   return out;
 }
 
+bool store::mark_live(row_id id) {
+  std::scoped_lock lock(mutex_);
+  Statement q(db_, "UPDATE bouts SET live = 1 WHERE id = ? AND status = 'queued'");
+  q.bind(1, id);
+  return q.exec() > 0;
+}
+
+std::optional<bout_record> store::best_queued_for_tv() {
+  std::scoped_lock lock(mutex_);
+  Statement q(db_, std::string("SELECT ") + bout_columns +
+                       " WHERE b.status = 'queued' AND b.kind IN ('ladder', 'placement') "
+                       "ORDER BY l.rating + r.rating DESC, b.id LIMIT 1");
+  if (!q.executeStep()) return std::nullopt;
+  return read_bout(q);
+}
+
 int store::queued_challenges(row_id account_id) {
   std::scoped_lock lock(mutex_);
   Statement q(db_,
@@ -602,13 +620,14 @@ int store::queued_challenges(row_id account_id) {
   return q.getColumn(0).getInt();
 }
 
-std::optional<bout_record> store::claim_next_bout() {
+std::optional<bout_record> store::claim_next_bout(bool live_ok) {
   std::scoped_lock lock(mutex_);
   Transaction txn(db_, TransactionBehavior::IMMEDIATE);
-  Statement pick(db_,
-                 "UPDATE bouts SET status = 'running', attempts = attempts + 1, "
-                 "started = strftime('%Y-%m-%dT%H:%M:%fZ', 'now') WHERE id = (SELECT id FROM bouts "
-                 "WHERE status = 'queued' ORDER BY priority, id LIMIT 1) RETURNING id");
+  Statement pick(db_, std::string("UPDATE bouts SET status = 'running', attempts = attempts + 1, "
+                                  "started = strftime('%Y-%m-%dT%H:%M:%fZ', 'now') WHERE id = "
+                                  "(SELECT id FROM bouts WHERE status = 'queued'") +
+                          (live_ok ? "" : " AND live = 0") +
+                          " ORDER BY priority, id LIMIT 1) RETURNING id");
   if (!pick.executeStep()) return std::nullopt;
   const row_id id = pick.getColumn(0).getInt64();
   pick.reset();

@@ -54,6 +54,14 @@ struct over_quota {
 };
 using upload_refusal = std::variant<duplicate_model, over_quota>;
 
+enum class league_entry_refusal { no_league, started, full, already_entered };
+
+struct league_progress {
+  int bouts_created = 0;
+  int seasons_changed = 0;                // started, cancelled, finished or opened
+  std::optional<double> next_due_seconds;  // from now, to the next start or round due
+};
+
 struct finish_outcome {
   std::optional<row_id> match_completed;  // the match whose second bout this was
 };
@@ -101,8 +109,14 @@ class store {
   std::optional<bout_record> bout(row_id id);
   std::vector<bout_record> bouts(std::optional<row_id> model_id, int limit);
   int queued_challenges(row_id account_id);
-  // The next queued bout by priority then id, now marked running.
-  std::optional<bout_record> claim_next_bout();
+  // The next queued bout by priority then id, now marked running; broadcast
+  // bouts only when `live_ok` (the broadcasts have room).
+  std::optional<bout_record> claim_next_bout(bool live_ok = true);
+  // Asks for a queued bout to be broadcast. False if it is no longer queued.
+  bool mark_live(row_id id);
+  // The TV's fallback: the queued ladder or placement bout of the highest
+  // combined rating.
+  std::optional<bout_record> best_queued_for_tv();
   // Nothing changes, and nothing is returned, when the bout is not running
   // (it was finished already or never claimed).
   std::optional<finish_outcome> finish_bout(row_id id, const stored_result& r,
@@ -113,6 +127,21 @@ class store {
   // A running bout this process will not finish (shutdown) goes back.
   bool requeue(row_id id);
   int queue_depth();
+
+  // ---- leagues (store_leagues.cpp; docs/leagues.md)
+  // Nothing when the owner already has `max_active` open or running leagues.
+  std::optional<league_record> create_league(const new_league& l, int max_active);
+  std::optional<league_record> league(row_id id);
+  std::vector<league_record> leagues(int offset, int limit, std::optional<std::string> status);
+  int count_leagues(std::optional<std::string> status);
+  std::optional<league_detail> league_with_schedule(row_id id);
+  // Checks the league's side in one transaction: open, its start time still
+  // ahead, room left, the model not entered yet. The caller checks the model.
+  std::variant<league_entry, league_entry_refusal> enter_league(row_id league_id, row_id model_id);
+  // Does whatever is due: starts or cancels seasons whose time has come,
+  // creates the bouts of due rounds (each fixture's bout and its link in one
+  // transaction), finishes seasons and opens the next of recurring ones.
+  league_progress advance_leagues();
 
  private:
   void book_match(const std::string& kind, row_id a, row_id b, int priority);

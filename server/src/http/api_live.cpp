@@ -1,0 +1,74 @@
+// The WebSocket routes (docs/live.md): checking an upgrade request before the
+// handshake, so a bad id or speed is an ordinary HTTP error, and the answer
+// to a plain GET on them.
+#include "http/api.hpp"
+#include "http/request_parsing.hpp"
+
+namespace soda::server::http {
+namespace {
+
+using status = beast_http::status;
+
+constexpr double min_speed = 0.25;
+constexpr double max_speed = 16;
+
+}  // namespace
+
+std::variant<watch_target, reply> api::websocket_target(const request& req,
+                                                        const route_match& m) const {
+  if (stopping_) {
+    return error_reply(req, status::service_unavailable, "stopping", "the server is stopping");
+  }
+  if (m.found == nullptr || m.found->method != beast_http::verb::get ||
+      (m.found->pattern != "/api/tv" && m.found->pattern != "/api/bouts/{id}/live")) {
+    return error_reply(req, status::not_found, "not_found",
+                       "there is no WebSocket endpoint at " + std::string(req.target()));
+  }
+  watch_target t;
+  if (m.found->pattern == "/api/tv") {
+    t.tv = true;
+  } else {
+    const auto id = parse_id(m.params.at(0));
+    if (!id || !s_.store.bout(*id)) {
+      return error_reply(req, status::not_found, "not_found", "there is no bout " + m.params.at(0));
+    }
+    t.bout = *id;
+    const auto query = parse_query(m.query);
+    if (!query) {
+      return error_reply(req, status::bad_request, "bad_parameter", query.error().message,
+                         {{"where", query.error().where}});
+    }
+    if (auto it = query->find("speed"); it != query->end()) {
+      double speed = 0;
+      std::size_t used = 0;
+      try {
+        speed = std::stod(it->second, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used == 0 || used != it->second.size() || !(speed >= min_speed && speed <= max_speed)) {
+        return error_reply(req, status::bad_request, "bad_parameter",
+                           "speed must be a number from 0.25 to 16", {{"where", "speed"}});
+      }
+      t.speed = speed;
+    }
+  }
+  if (!s_.live.admit()) {
+    return error_reply(req, status::service_unavailable, "too_many_viewers",
+                       "the server has as many viewers as it takes; try again later");
+  }
+  return t;
+}
+
+void api::live_bout(const request& req, const route_match&, responder respond) const {
+  auto res = error_response(req, status::upgrade_required, "upgrade_required",
+                            "this is a WebSocket endpoint: connect with Upgrade: websocket");
+  res.set(beast_http::field::upgrade, "websocket");
+  respond(make_reply(std::move(res)));
+}
+
+void api::tv(const request& req, const route_match& m, responder respond) const {
+  live_bout(req, m, std::move(respond));
+}
+
+}  // namespace soda::server::http

@@ -1,0 +1,73 @@
+#include "leagues/league_scheduler.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+
+#include <spdlog/spdlog.h>
+
+namespace soda::server::leagues {
+namespace {
+
+constexpr std::chrono::milliseconds poll{1000};
+// SQLite's clock and the condition variable's may disagree by a hair; waking
+// a little late keeps a due round from needing a second pass.
+constexpr std::chrono::milliseconds margin{5};
+
+}  // namespace
+
+league_scheduler::league_scheduler(storage::store& store, std::function<void()> bouts_created)
+    : store_(store), bouts_created_(std::move(bouts_created)) {}
+
+league_scheduler::~league_scheduler() { stop(); }
+
+void league_scheduler::start() {
+  std::scoped_lock lock(mutex_);
+  if (thread_.joinable() || stopping_) return;
+  thread_ = std::thread([this] { loop(); });
+}
+
+void league_scheduler::stop() {
+  {
+    std::scoped_lock lock(mutex_);
+    stopping_ = true;
+  }
+  cv_.notify_all();
+  if (thread_.joinable()) thread_.join();
+}
+
+void league_scheduler::notify() {
+  {
+    std::scoped_lock lock(mutex_);
+    notified_ = true;
+  }
+  cv_.notify_all();
+}
+
+void league_scheduler::loop() {
+  while (true) {
+    auto wait = poll;
+    try {
+      const auto p = store_.advance_leagues();
+      if (p.bouts_created > 0 || p.seasons_changed > 0) {
+        spdlog::info("leagues: {} bouts created, {} seasons changed", p.bouts_created,
+                     p.seasons_changed);
+      }
+      if (p.bouts_created > 0 && bouts_created_) bouts_created_();
+      if (p.next_due_seconds) {
+        const auto due = std::chrono::milliseconds(
+            static_cast<std::int64_t>(std::ceil(*p.next_due_seconds * 1000.0)));
+        wait = std::clamp(due + margin, margin, poll);
+      }
+    } catch (const std::exception& e) {
+      spdlog::error("leagues: {}", e.what());
+    }
+    std::unique_lock lock(mutex_);
+    cv_.wait_for(lock, wait, [this] { return stopping_ || notified_; });
+    if (stopping_) return;
+    notified_ = false;
+  }
+}
+
+}  // namespace soda::server::leagues

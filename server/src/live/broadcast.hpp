@@ -1,0 +1,82 @@
+// One bout released to its viewers at a steady pace, on its own strand: frame
+// f goes out at start + f * period (20 ms at speed 1), computed from the
+// clock each tick, so a late timer catches up rather than slowing the bout.
+// The frames are already on the tape; the broadcast only decides when each
+// leaves. Each frame is handed to every viewer as the same shared buffer.
+//
+// After the last frame it calls `on_last_frame` (which stores the result) and
+// waits for complete(), which sends the trailer and the `result` message.
+// Without an `on_last_frame` (a replay: the result is known) it completes
+// itself with `info.bout`.
+// All state below is touched only on the strand; viewers() and the
+// constants may be read from any thread.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <boost/asio/any_io_executor.hpp>
+#include <boost/asio/steady_timer.hpp>
+#include <boost/asio/strand.hpp>
+#include <nlohmann/json.hpp>
+
+#include "live/frame_tape.hpp"
+#include "live/viewer.hpp"
+#include "storage/records.hpp"
+
+namespace soda::server::live {
+
+struct broadcast_info {
+  storage::row_id bout_id = 0;
+  bool league = false;
+  double interest = 0;  // the two ratings added: the TV prefers higher
+  nlohmann::json bout;  // the REST object as the `bout` message shows it
+  std::string mode = "live";  // live | replay
+  double speed = 1;
+};
+
+class broadcast : public std::enable_shared_from_this<broadcast> {
+ public:
+  broadcast(boost::asio::any_io_executor ex, broadcast_info info, frame_tape tape,
+            std::function<void()> on_last_frame);
+
+  void start();
+  // From any thread. A viewer who joins after frame 0 gets the latest
+  // keyframe and the deltas since, then goes on live.
+  void attach(std::shared_ptr<viewer> v, std::string channel = {});
+  // The result is stored: the trailer and `result` go out, then bout_over(),
+  // then `after` runs (on the strand, so after every viewer has them queued).
+  void complete(nlohmann::json final_bout, std::function<void()> after = {});
+  // Stopping: close every viewer with `code`.
+  void abort(int code, std::string reason);
+
+  const broadcast_info& info() const { return info_; }
+  int viewers() const { return viewer_count_.load(std::memory_order_relaxed); }
+  std::chrono::steady_clock::time_point started() const { return started_; }
+  int frames() const { return tape_.frames(); }
+
+ private:
+  void tick();
+  void send_frame(int f);
+  void catch_up(viewer& v, const std::string& channel);
+  void prune();
+
+  boost::asio::strand<boost::asio::any_io_executor> strand_;
+  boost::asio::steady_timer timer_;
+  broadcast_info info_;
+  frame_tape tape_;
+  std::function<void()> on_last_frame_;
+  std::chrono::steady_clock::duration period_;
+  std::chrono::steady_clock::time_point started_;
+  int released_ = -1;  // frames sent; -1 before start
+  bool last_frame_reported_ = false;
+  bool over_ = false;
+  std::vector<std::weak_ptr<viewer>> viewers_;
+  std::atomic<int> viewer_count_{0};
+};
+
+}  // namespace soda::server::live

@@ -1,0 +1,239 @@
+#include "live/live_service.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include "json_views.hpp"
+
+namespace soda::server::live {
+
+namespace {
+
+nlohmann::json live_view(const storage::bout_record& b) {
+  auto j = bout_json(b);
+  j["status"] = "running";
+  j["result"] = nullptr;
+  j["finished"] = nullptr;
+  return j;
+}
+
+nlohmann::json error_json(std::string_view code, const std::string& message) {
+  return {{"type", "error"}, {"error", {{"code", code}, {"message", message}}}};
+}
+
+}  // namespace
+
+live_service::live_service(boost::asio::io_context& ioc, storage::store& store,
+                           bouts::replay_service& replays, metrics& stats, live_limits limits)
+    : ioc_(ioc), store_(store), replays_(replays), stats_(stats), limits_(limits),
+      tv_(ioc, *this, store) {}
+
+bool live_service::has_room() const {
+  std::scoped_lock lock(mutex_);
+  return !stopped_ && static_cast<int>(live_.size()) < limits_.max_live_bouts;
+}
+
+double live_service::interest(const storage::bout_record& b) {
+  double sum = 0;
+  for (const auto id : {b.spec.left_id, b.spec.right_id}) {
+    if (auto m = store_.model(id)) sum += m->rating.rating;
+  }
+  return sum;
+}
+
+void live_service::start(const storage::bout_record& b, frame_tape tape,
+                         std::function<void()> finish) {
+  broadcast_info info{b.id, b.spec.kind == "league", interest(b), live_view(b), "live", 1.0};
+  std::shared_ptr<broadcast> cast;
+  bool stopping = false;
+  {
+    std::scoped_lock lock(mutex_);
+    stopping = stopped_;
+    if (!stopping) {
+      cast = std::make_shared<broadcast>(ioc_.get_executor(), std::move(info), std::move(tape),
+                                       [finish] { finish(); });
+      live_[b.id] = cast;
+      finishers_[b.id] = finish;
+      auto [first, last] = waiting_.equal_range(b.id);
+      for (auto it = first; it != last; ++it) {
+        if (auto v = it->second.first.lock()) cast->attach(v, it->second.second);
+      }
+      waiting_.erase(first, last);
+    }
+  }
+  if (stopping) {
+    // Nobody will watch: store the result now (outside the lock: storing it
+    // comes back through on_stored).
+    finish();
+    return;
+  }
+  stats_.add_live_bouts(1);
+  cast->start();
+  tv_.broadcast_started();
+}
+
+std::vector<std::pair<std::shared_ptr<viewer>, std::string>> live_service::take_waiters(
+    storage::row_id id) {
+  std::vector<std::pair<std::shared_ptr<viewer>, std::string>> out;
+  auto [first, last] = waiting_.equal_range(id);
+  for (auto it = first; it != last; ++it) {
+    if (auto v = it->second.first.lock()) out.emplace_back(std::move(v), it->second.second);
+  }
+  waiting_.erase(first, last);
+  return out;
+}
+
+void live_service::on_stored(const storage::bout_record& b) {
+  std::shared_ptr<broadcast> cast;
+  std::vector<std::pair<std::shared_ptr<viewer>, std::string>> waiters;
+  {
+    std::scoped_lock lock(mutex_);
+    if (auto it = live_.find(b.id); it != live_.end()) {
+      cast = it->second;
+      live_.erase(it);
+      finishers_.erase(b.id);
+    }
+    waiters = take_waiters(b.id);
+  }
+  if (!cast && waiters.empty()) return;
+  const auto stored = store_.bout(b.id).value_or(b);
+  if (cast) {
+    stats_.add_live_bouts(-1);
+    const auto id = b.id;
+    cast->complete(bout_json(stored), [this, id] { tv_.broadcast_ended(id); });
+  }
+  for (auto& [v, channel] : waiters) {
+    if (stored.status == "done") {
+      play_replay(stored, 1.0, v);
+    } else {
+      v->deliver(control_message(
+          error_json("bout_failed", "bout " + std::to_string(b.id) + " failed: " +
+                                        stored.error.value_or("unknown error"))
+              .dump()));
+      v->close(1000, "bout failed");
+    }
+  }
+}
+
+bool live_service::admit() {
+  if (viewers_.fetch_add(1) >= limits_.max_viewers) {
+    viewers_.fetch_sub(1);
+    return false;
+  }
+  stats_.add_viewers(1);
+  return true;
+}
+
+void live_service::leave() {
+  viewers_.fetch_sub(1);
+  stats_.add_viewers(-1);
+}
+
+void live_service::await(storage::row_id id, std::shared_ptr<viewer> v, std::string channel) {
+  std::scoped_lock lock(mutex_);
+  if (auto it = live_.find(id); it != live_.end()) {
+    it->second->attach(std::move(v), std::move(channel));
+    return;
+  }
+  waiting_.emplace(id, std::make_pair(std::weak_ptr<viewer>(v), std::move(channel)));
+}
+
+void live_service::watch_bout(storage::row_id id, double speed, std::shared_ptr<viewer> v) {
+  // Register first, read the state second: see the header comment.
+  await(id, v, {});
+  auto b = store_.bout(id);
+  if (b && b->status == "queued" && !b->spec.live) {
+    if (!store_.mark_live(id)) b = store_.bout(id);  // claimed meanwhile: read again
+  }
+  if (!b) return;
+  if (b->status == "queued" || b->status == "running") {
+    std::scoped_lock lock(mutex_);
+    if (!live_.contains(id)) {
+      // Still waiting (the waiter is ours to keep): say so.
+      v->deliver(control_message(
+          nlohmann::json{{"type", "waiting"}, {"bout", live_view(*b)}}.dump()));
+    }
+    return;
+  }
+  // Finished before we got here: if our waiter is still registered, take it
+  // back and serve a replay; if on_stored took it, it is being served.
+  bool ours = false;
+  {
+    std::scoped_lock lock(mutex_);
+    auto [first, last] = waiting_.equal_range(id);
+    for (auto it = first; it != last; ++it) {
+      if (it->second.first.lock() == v) {
+        waiting_.erase(it);
+        ours = true;
+        break;
+      }
+    }
+  }
+  if (!ours) return;
+  if (b->status == "done") return play_replay(*b, speed, v);
+  v->deliver(control_message(
+      error_json("bout_failed", "bout " + std::to_string(id) + " failed: " +
+                                    b->error.value_or("unknown error"))
+          .dump()));
+  v->close(1000, "bout failed");
+}
+
+void live_service::play_replay(const storage::bout_record& b, double speed,
+                               std::shared_ptr<viewer> v) {
+  auto final_bout = bout_json(b);
+  auto& ex = ioc_;
+  replays_.fetch(b.id, [&ex, b, speed, v, final_bout](bouts::replay_outcome out) {
+    if (out.failure) {
+      v->deliver(control_message(error_json("replay_unavailable", out.message).dump()));
+      return v->close(1011, "replay unavailable");
+    }
+    auto tape = frame_tape::from_replay_file(*out.bytes);
+    if (!tape) {
+      v->deliver(control_message(error_json("replay_unavailable", tape.error()).dump()));
+      return v->close(1011, "replay unavailable");
+    }
+    broadcast_info info{b.id, b.spec.kind == "league", 0, final_bout, "replay", speed};
+    // No last-frame step: the result is known, so it completes itself.
+    auto cast = std::make_shared<broadcast>(ex.get_executor(), std::move(info), std::move(*tape),
+                                            nullptr);
+    cast->attach(v);
+    cast->start();
+  });
+}
+
+std::optional<int> live_service::viewers_of(storage::row_id id) const {
+  std::scoped_lock lock(mutex_);
+  if (auto it = live_.find(id); it != live_.end()) return it->second->viewers();
+  return std::nullopt;
+}
+
+std::vector<std::shared_ptr<broadcast>> live_service::broadcasts() const {
+  std::scoped_lock lock(mutex_);
+  std::vector<std::shared_ptr<broadcast>> out;
+  out.reserve(live_.size());
+  for (const auto& [id, b] : live_) out.push_back(b);
+  return out;
+}
+
+void live_service::stop() {
+  std::map<storage::row_id, std::shared_ptr<broadcast>> casts;
+  std::map<storage::row_id, std::function<void()>> finishers;
+  std::multimap<storage::row_id, std::pair<std::weak_ptr<viewer>, std::string>> waiting;
+  {
+    std::scoped_lock lock(mutex_);
+    stopped_ = true;
+    casts.swap(live_);
+    finishers.swap(finishers_);
+    waiting.swap(waiting_);
+  }
+  for (auto& [id, cast] : casts) {
+    cast->abort(1001, "the server is stopping");
+    stats_.add_live_bouts(-1);
+  }
+  for (auto& [id, finish] : finishers) finish();
+  for (auto& [id, w] : waiting) {
+    if (auto v = w.first.lock()) v->close(1001, "the server is stopping");
+  }
+  tv_.stop();
+}
+
+}  // namespace soda::server::live

@@ -1,0 +1,84 @@
+// The live side of the server: the bouts being broadcast, the viewers waiting
+// for a bout to start, and the TV channel.
+//
+// Threads: workers call has_room(), start() and on_stored(); IO threads call
+// watch_bout() and watch_tv(). One mutex guards the maps; nothing blocking or
+// CPU-bound runs under it (viewers' deliver() only queues). A waiter is
+// registered before the bout's state is read, and start()/on_stored() take
+// waiters under the same mutex, so a viewer is never left waiting for a
+// bout that started or finished in between.
+#pragma once
+
+#include <atomic>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+
+#include <boost/asio/io_context.hpp>
+
+#include "bouts/broadcaster.hpp"
+#include "bouts/replay_service.hpp"
+#include "live/broadcast.hpp"
+#include "live/tv_channel.hpp"
+#include "metrics.hpp"
+#include "storage/store.hpp"
+
+namespace soda::server::live {
+
+struct live_limits {
+  int max_live_bouts = 64;
+  int max_viewers = 10000;
+};
+
+class live_service : public bouts::broadcaster {
+ public:
+  live_service(boost::asio::io_context& ioc, storage::store& store,
+               bouts::replay_service& replays, metrics& stats, live_limits limits);
+
+  // ---- bouts::broadcaster (worker threads)
+  bool has_room() const override;
+  void start(const storage::bout_record& b, frame_tape tape, std::function<void()> finish) override;
+
+  // A bout's result (or failure) is stored: completes its broadcast, or
+  // hands its waiting viewers a replay.
+  void on_stored(const storage::bout_record& b);
+
+  // ---- viewers (IO threads)
+  // Counts a viewer in; false when the server is full.
+  bool admit();
+  void leave();
+  // The bout must exist. `speed` applies to a finished bout.
+  void watch_bout(storage::row_id id, double speed, std::shared_ptr<viewer> v);
+  void watch_tv(std::shared_ptr<viewer> v) { tv_.add(std::move(v)); }
+  // For REST: how many watch the bout's broadcast; nothing if it is not live.
+  std::optional<int> viewers_of(storage::row_id id) const;
+
+  // Graceful stop: every broadcast's result is stored now and its viewers
+  // are closed with 1001 (going away).
+  void stop();
+
+ private:
+  friend class tv_channel;
+  std::vector<std::shared_ptr<broadcast>> broadcasts() const;
+  // Attaches `v` to the bout's broadcast if it has one; else leaves it waiting.
+  void await(storage::row_id id, std::shared_ptr<viewer> v, std::string channel);
+  void play_replay(const storage::bout_record& b, double speed, std::shared_ptr<viewer> v);
+  std::vector<std::pair<std::shared_ptr<viewer>, std::string>> take_waiters(storage::row_id id);
+  double interest(const storage::bout_record& b);
+
+  boost::asio::io_context& ioc_;
+  storage::store& store_;
+  bouts::replay_service& replays_;
+  metrics& stats_;
+  live_limits limits_;
+  mutable std::mutex mutex_;
+  std::map<storage::row_id, std::shared_ptr<broadcast>> live_;
+  std::map<storage::row_id, std::function<void()>> finishers_;
+  std::multimap<storage::row_id, std::pair<std::weak_ptr<viewer>, std::string>> waiting_;
+  bool stopped_ = false;
+  std::atomic<int> viewers_{0};
+  tv_channel tv_;
+};
+
+}  // namespace soda::server::live

@@ -1,0 +1,42 @@
+#include "test_websocket.hpp"
+
+#include <boost/asio/ip/tcp.hpp>
+
+namespace soda::test {
+
+namespace beast = boost::beast;
+namespace net = boost::asio;
+
+ws_viewer::ws_viewer(unsigned short port, const std::string& target, int receive_buffer)
+    : ws_(ioc_) {
+  auto& socket = beast::get_lowest_layer(ws_).socket();
+  socket.open(net::ip::tcp::v4());
+  if (receive_buffer > 0) socket.set_option(net::socket_base::receive_buffer_size(receive_buffer));
+  socket.connect({net::ip::make_address("127.0.0.1"), port});
+  ws_.handshake("127.0.0.1:" + std::to_string(port), target);
+}
+
+std::optional<ws_message> ws_viewer::read(std::chrono::milliseconds timeout) {
+  timed_out_ = false;
+  buffer_.clear();
+  std::optional<ws_message> out;
+  bool done = false;
+  ws_.async_read(buffer_, [&](beast::error_code ec, std::size_t) {
+    done = true;
+    if (ec) return;
+    out = ws_message{ws_.got_binary(), beast::buffers_to_string(buffer_.data()),
+                     std::chrono::steady_clock::now()};
+  });
+  ioc_.restart();
+  ioc_.run_for(timeout);
+  if (!done) {
+    timed_out_ = true;
+    beast::error_code ignored;
+    beast::get_lowest_layer(ws_).socket().close(ignored);
+    ioc_.restart();
+    ioc_.run();
+  }
+  return out;
+}
+
+}  // namespace soda::test

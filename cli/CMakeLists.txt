@@ -10,6 +10,8 @@ add_library(sodasumo_cli_lib STATIC
   src/http_client.cpp
   src/credentials.cpp
   src/client_commands.cpp
+  src/league_commands.cpp
+  src/watch_command.cpp
 )
 target_include_directories(sodasumo_cli_lib PUBLIC src)
 target_link_libraries(sodasumo_cli_lib

@@ -306,6 +306,7 @@ struct challenge_options {
   remote_options remote;
   std::string left, right;
   bool wait = false;
+  bool live = false;
   std::string ruleset;
   int seconds = 0;
   std::string left_dir, right_dir;
@@ -354,6 +355,7 @@ int run_challenge(const challenge_options& o, context& ctx) {
     body["ruleset"] = o.ruleset;
   }
   if (o.seconds) body["seconds"] = o.seconds;
+  if (o.live) body["live"] = true;
   if (!o.left_dir.empty() || !o.right_dir.empty())
     body["directions"] = {{"left", checked_direction(o.left_dir.empty() ? "auto" : o.left_dir)},
                           {"right", checked_direction(o.right_dir.empty() ? "auto" : o.right_dir)}};
@@ -695,6 +697,7 @@ void add_client_commands(CLI::App& app, context& ctx) {
   c->add_option("left", ch->left, "Model id on the left")->required();
   c->add_option("right", ch->right, "Model id on the right")->required();
   c->add_flag("--wait", ch->wait, "Show progress until the bout is done, then its result");
+  c->add_flag("--live", ch->live, "Broadcast it at real-time pace, to watch with 'sodasumo watch ID'");
   c->add_option("--ruleset", ch->ruleset, "classic or arena (else the server's default)");
   c->add_option("--seconds", ch->seconds, "Time limit (else the server's default)")->check(CLI::Range(1, max_bout_seconds));
   c->add_option("--left", ch->left_dir, "Left model's direction: as-saved, inverted, mirrored or auto");

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Sets up and runs every test: the CI build (warnings are errors) with its
-# tests, the same tests under ASan+UBSan, and a short fuzzing run of the model
-# loader. This is what .ci/run calls. FUZZ_SECONDS (default 30) sets the last.
+# tests, the web client's tests in headless Chromium against that build's
+# server, the same C++ tests under ASan+UBSan, and a short fuzzing run of the
+# model loader. This is what .ci/run calls. FUZZ_SECONDS (default 30) sets the last.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -10,6 +11,8 @@ bash scripts/setup.sh --test
 cmake --preset ci >/dev/null
 cmake --build --preset ci
 ctest --preset ci
+
+bash web/test/run.sh build/ci/server/sodasumo-server
 
 cmake --preset asan >/dev/null
 cmake --build --preset asan

@@ -1,0 +1,123 @@
+// A bout: the player with its stored replay (done) or its live stream (queued or running).
+
+import { h, clear, fmt, describeResult, sleep } from "../util.js";
+import { api, ApiError } from "../api.js";
+import { decodeReplay } from "../replay.js";
+import { Player } from "../player.js";
+import { LiveConnection } from "../live.js";
+
+export async function render(main, params, query) {
+  const id = Number(params.id);
+  let bout;
+  try {
+    bout = await api.bout(id);
+  } catch (e) {
+    clear(main).append(h("h1", {}, "Bout not found"), h("p", { class: "form-error" }, e.message));
+    return;
+  }
+  document.title = `Bout ${id} · SodaSumo`;
+  const player = new Player();
+  const info = h("div", { class: "bout-info" });
+  const status = h("p", { class: "bout-status", role: "status", "aria-live": "polite" });
+  clear(main).append(
+    h("div", { class: "page-head" }, h("h1", {}, `Bout #${id}`), status),
+    player.el, info,
+    h("p", { class: "muted small keys" }, "Keys: space play/pause · ← → one frame (shift: one second) · ↑ ↓ speed · Home/End"));
+  renderInfo(info, bout);
+
+  let live = null;
+  let closed = false;
+  const cleanup = () => { closed = true; if (live) live.close(); player.destroy(); };
+
+  const loadStored = async () => {
+    status.textContent = "Loading the replay…";
+    player.setMessage("Loading the replay…");
+    try {
+      const bytes = await api.replay(id);
+      if (closed) return;
+      const t0 = performance.now();
+      const replay = decodeReplay(bytes);
+      player.el.dataset.decodeMs = (performance.now() - t0).toFixed(1);
+      player.setReplay(replay, { autoplay: query.get("autoplay") !== "0" });
+      status.textContent = "";
+    } catch (e) {
+      const why = e instanceof ApiError ? e.message : `${e.code ? e.code + ": " : ""}${e.message}`;
+      player.setMessage(`Could not load the replay: ${why}`);
+      status.textContent = "";
+    }
+  };
+
+  const waitThenLoad = async () => {
+    // No live stream on this server (or it failed): wait for the result, then load the replay.
+    player.setMessage(bout.status === "queued" ? "Waiting for the bout to start…" : "The bout is being played…");
+    while (!closed) {
+      await sleep(1500);
+      if (closed) return;
+      try { bout = await api.bout(id); } catch { continue; }
+      renderInfo(info, bout);
+      if (bout.status === "done") return loadStored();
+      if (bout.status === "failed") { player.setMessage(`The bout failed: ${bout.error || "unknown error"}`); return; }
+    }
+  };
+
+  if (bout.status === "done") {
+    loadStored();
+  } else if (bout.status === "failed") {
+    player.setMessage(`The bout failed: ${bout.error || "unknown error"}`);
+  } else {
+    live = watchLive(`/api/bouts/${id}/live`, player, status, {
+      onBout: (msg) => { if (msg.bout) { bout = msg.bout; renderInfo(info, bout); } },
+      onResult: (msg) => { if (msg.bout) { bout = msg.bout; renderInfo(info, bout); } status.textContent = "Finished."; },
+      onUnavailable: () => { if (!closed) waitThenLoad(); },
+      // Closed before the end (a server restart, a network drop): wait for the stored result.
+      onClose: () => { if (!closed && !(live.stream && live.stream.trailer)) waitThenLoad(); },
+    });
+  }
+  return cleanup;
+}
+
+/** Connects a player to a live endpoint; shared with the TV page. */
+export function watchLive(path, player, status, hooks = {}) {
+  let frames = 0;
+  const conn = new LiveConnection(path, {
+    onWaiting: () => { player.setMessage("Waiting for the bout to start…"); status.textContent = "Queued"; },
+    onBout: (msg) => {
+      player.setMessage("");
+      status.textContent = msg.mode === "replay" ? "Replay" : `Live${typeof msg.viewers === "number" ? ` · ${msg.viewers} watching` : ""}`;
+      hooks.onBout && hooks.onBout(msg);
+    },
+    onStream: (stream) => { frames = 0; player.setReplay(stream, { live: true }); hooks.onStream && hooks.onStream(stream); },
+    onFrame: (stream, kind) => {
+      frames++;
+      player.update();
+    },
+    onSkipped: (msg) => { status.textContent = `Skipped frames ${msg.from}–${msg.to} (slow connection)`; },
+    onResult: (msg) => { player.update(); hooks.onResult && hooks.onResult(msg); },
+    onIdle: () => { player.setMessage("Nothing on air right now. The next bout starts soon."); hooks.onIdle && hooks.onIdle(); },
+    onServerError: (msg) => { player.setMessage(`The server says: ${msg.error?.message || msg.error?.code || "error"}`); },
+    onDecodeError: (e) => { console.warn("live decode", e); },
+    onClose: (ev) => {
+      if (!ev.gotMessages) { hooks.onUnavailable && hooks.onUnavailable(ev); return; }
+      hooks.onClose && hooks.onClose(ev);
+    },
+  });
+  return conn;
+}
+
+function renderInfo(box, b) {
+  clear(box);
+  const r = b.result;
+  box.append(h("dl", { class: "facts" },
+    fact("Left", h("span", { class: "side left" }, h("a", { href: `/models/${b.left.id}` }, b.left.name)),
+      r && r.left && r.left.flipped ? turnNote(r.left) : null),
+    fact("Right", h("span", { class: "side right" }, h("a", { href: `/models/${b.right.id}` }, b.right.name)),
+      r && r.right && r.right.flipped ? turnNote(r.right) : null),
+    fact("Result", r ? h("strong", { class: "result" }, describeResult(b)) : b.status + (b.live ? " (live)" : "")),
+    fact("Kind", `${b.kind}${b.match ? ` · match ${b.match}, leg ${b.leg}` : ""}`),
+    fact("Rules", `${b.ruleset}, ${b.seconds} s`),
+    r && r.contact ? fact("First contact", `frame ${r.contact.frame} at x = ${r.contact.x.toFixed(1)}`) : null,
+    b.finished ? fact("Finished", fmt.date(b.finished)) : null));
+}
+
+function fact(k, ...v) { return h("div", {}, h("dt", {}, k), h("dd", {}, ...v)); }
+function turnNote(t) { return h("span", { class: "muted small" }, ` (${[t.inverted && "inverted", t.mirrored && "mirrored"].filter(Boolean).join(", ")})`); }

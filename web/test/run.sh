@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Installs what the web client's tests need and runs them against a built server binary.
+#
+#   bash web/test/run.sh path/to/sodasumo-server
+#
+# Needs: node >= 20 and npm (apt: nodejs npm; Debian 12 ships 18, so use a newer node there), Chromium at /usr/bin/chromium (apt: chromium; no
+# browser is downloaded), the npm package playwright-core (npm ci, from web/package-lock.json).
+# Screenshots go to build/web-screenshots/ (or $WEB_SCREENSHOTS).
+set -euo pipefail
+
+web=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+bin=${1:-${SODASUMO_SERVER_BIN:-}}
+if [[ -z "$bin" || ! -x "$bin" ]]; then
+  echo "usage: $0 path/to/sodasumo-server" >&2
+  exit 2
+fi
+bin=$(cd "$(dirname "$bin")" && pwd)/$(basename "$bin")
+
+as_root() { if [[ $(id -u) -eq 0 ]]; then "$@"; elif command -v sudo >/dev/null; then sudo "$@"; else "$@"; fi; }
+apt_install() {
+  as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "$@" \
+    || { as_root apt-get update && as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "$@"; }
+}
+
+if ! command -v node >/dev/null || ! command -v npm >/dev/null; then apt_install nodejs npm; fi
+node_major=$(node -p 'process.versions.node.split(".")[0]')
+if (( node_major < 20 )); then echo "node $(node --version) is too old: playwright-core needs node >= 20" >&2; exit 1; fi
+chromium=${CHROMIUM:-/usr/bin/chromium}
+if [[ ! -x "$chromium" ]]; then apt_install chromium; fi
+
+cd "$web"
+want=$(node -p 'require("./package-lock.json").packages["node_modules/playwright-core"].version')
+have=$(node -p 'try { require("./node_modules/playwright-core/package.json").version } catch { "" }')
+if [[ "$want" != "$have" ]]; then
+  npm ci --no-audit --no-fund --loglevel=error
+fi
+
+export SODASUMO_SERVER_BIN="$bin" CHROMIUM="$chromium"
+exec node --test --test-concurrency=1 test/*.test.mjs

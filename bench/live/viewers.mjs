@@ -37,11 +37,12 @@ const ticks = 100;  // USER_HZ on Linux
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 const median = (xs) => { const s = [...xs].sort((a, b) => a - b); return s[Math.floor(s.length / 2)]; };
 
-function cpuSeconds(pid) {
+function cpuTimes(pid) {
   const stat = readFileSync(`/proc/${pid}/stat`, 'utf8');
   const fields = stat.slice(stat.lastIndexOf(')') + 2).split(' ');
-  return (Number(fields[11]) + Number(fields[12])) / ticks;  // utime, stime
+  return { user: Number(fields[11]) / ticks, system: Number(fields[12]) / ticks };  // utime, stime
 }
+const cpuSeconds = (pid) => { const t = cpuTimes(pid); return t.user + t.system; };
 function rssMiB(pid) {
   const m = readFileSync(`/proc/${pid}/status`, 'utf8').match(/VmRSS:\s+(\d+) kB/);
   return Number(m[1]) / 1024;
@@ -109,17 +110,20 @@ async function run(port, token, left, right, n) {
   while (all.some((v) => v.frames === 0)) await sleep(50);
   await sleep(1000);
   const window = Math.max(2, seconds - 8);
+  const u0 = cpuTimes(serverPid);
   const c0 = cpuSeconds(serverPid), r0 = rssMiB(serverPid), t0 = performance.now();
   const f0 = all.map((v) => v.frames);
   let rssPeak = r0;
   for (let s = 0; s < window * 4; s++) { await sleep(250); rssPeak = Math.max(rssPeak, rssMiB(serverPid)); }
+  const u1 = cpuTimes(serverPid);
   const c1 = cpuSeconds(serverPid), r1 = rssMiB(serverPid), t1 = performance.now();
   const framesInWindow = median(all.map((v, i) => v.frames - f0[i]));
   while (!all.every((v) => v.done)) await sleep(100);
   for (const v of [...all, ...stuck]) v.ws.terminate();
   const wall = (t1 - t0) / 1000, cpu = c1 - c0;
   return {
-    n, cpuShare: cpu / wall, framesPerSecond: framesInWindow / wall,
+    n, cpuShare: cpu / wall, userShare: (u1.user - u0.user) / wall, systemShare: (u1.system - u0.system) / wall,
+    framesPerSecond: framesInWindow / wall,
     microsPerFramePerViewer: (cpu / (framesInWindow * n)) * 1e6,
     missed: all.reduce((a, v) => a + v.missed, 0), skipped: all.reduce((a, v) => a + v.skipped, 0),
     rss: [r0, rssPeak, r1],
@@ -142,13 +146,16 @@ try {
     for (const n of [1, viewers]) {
       const x = await run(port, token, ids[0], ids[1], n);
       results[n].push(x);
-      console.error(`run ${r + 1} n=${n}: cpu ${(100 * x.cpuShare).toFixed(1)}% of a core, ` +
+      console.error(`run ${r + 1} n=${n}: cpu ${(100 * x.cpuShare).toFixed(1)}% of a core ` +
+        `(user ${(100 * x.userShare).toFixed(1)}%, system ${(100 * x.systemShare).toFixed(1)}%), ` +
         `${x.framesPerSecond.toFixed(1)} frames/s, ${x.microsPerFramePerViewer.toFixed(2)} us/frame/viewer, ` +
         `missed ${x.missed}, skipped ${x.skipped}, rss ${x.rss.map((m) => m.toFixed(1)).join('/')} MiB`);
     }
   }
   const summary = (xs) => ({
     cpu_percent_of_one_core: +(100 * median(xs.map((x) => x.cpuShare))).toFixed(1),
+    user_percent: +(100 * median(xs.map((x) => x.userShare))).toFixed(1),
+    system_percent: +(100 * median(xs.map((x) => x.systemShare))).toFixed(1),
     frames_per_second: +median(xs.map((x) => x.framesPerSecond)).toFixed(1),
     us_per_frame_per_viewer: +median(xs.map((x) => x.microsPerFramePerViewer)).toFixed(2),
     missed_frames: xs.reduce((a, x) => a + x.missed, 0),

@@ -15,11 +15,6 @@ namespace {
 
 using namespace soda::test;
 
-struct cli_result {
-  int code = -1;
-  std::string out, err;
-};
-
 struct CliE2e : ::testing::Test {
   temp_dir dir;
   std::unique_ptr<running_server> server;
@@ -32,18 +27,7 @@ struct CliE2e : ::testing::Test {
   }
 
   cli_result run(const std::string& args) {
-    const auto out = dir.path() / "out.txt", err = dir.path() / "err.txt";
-    const std::string cmd = "XDG_CONFIG_HOME='" + (dir.path() / "config").string() + "' " +
-                            SODA_CLI_BINARY + " --server http://127.0.0.1:" +
-                            std::to_string(server->port()) + " " + args + " >'" + out.string() +
-                            "' 2>'" + err.string() + "'";
-    const int status = std::system(cmd.c_str());
-    cli_result r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    std::ifstream o(out), e(err);
-    r.out.assign(std::istreambuf_iterator<char>(o), {});
-    r.err.assign(std::istreambuf_iterator<char>(e), {});
-    return r;
+    return run_cli(dir.path(), "http://127.0.0.1:" + std::to_string(server->port()), args);
   }
 };
 

@@ -4,10 +4,6 @@
 // than real time" or "not stuck", never how fast.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
-#include <cstdlib>
-#include <fstream>
 #include <thread>
 
 #include "bouts/bout_runner.hpp"
@@ -72,6 +68,15 @@ stream_log watch(ws_viewer& v, std::chrono::seconds timeout = std::chrono::secon
   return log;
 }
 
+// Reads until `n` binary messages have arrived (the header counts).
+void read_binaries(ws_viewer& v, int n) {
+  for (int seen = 0; seen < n;) {
+    auto m = v.read();
+    ASSERT_TRUE(m.has_value()) << "the stream ended after " << seen << " binary messages";
+    if (m->binary) ++seen;
+  }
+}
+
 struct LiveTest : ::testing::Test {
   temp_dir dir;
   std::unique_ptr<running_server> server;
@@ -131,26 +136,6 @@ void expect_whole_bout(const stream_log& log, const soda::replay& stored) {
             soda::server::bouts::hash_hex(stored.result.trajectory_hash));
 }
 
-struct cli_run {
-  int code = -1;
-  std::string out, err;
-};
-
-// The real CLI binary, its output to files (so not a terminal).
-cli_run sodasumo(const temp_dir& dir, const std::vector<std::string>& args) {
-  const auto out = dir.path() / "out.txt", err = dir.path() / "err.txt";
-  std::string cmd = SODA_CLI_BINARY;
-  for (const auto& a : args) cmd += " '" + a + "'";
-  cmd += " >'" + out.string() + "' 2>'" + err.string() + "'";
-  const int status = std::system(cmd.c_str());
-  cli_run r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream o(out), e(err);
-  r.out.assign(std::istreambuf_iterator<char>(o), {});
-  r.err.assign(std::istreambuf_iterator<char>(e), {});
-  return r;
-}
-
 TEST_F(LiveTest, ALiveBoutFromItsStartAtRealTimePaceWithTheResultLast) {
   start();
   const auto id = challenge(2);
@@ -180,12 +165,7 @@ TEST_F(LiveTest, TheResultIsWithheldEverywhereUntilTheBroadcastEnds) {
   const auto id = challenge(3);
   ws_viewer v(port, "/api/bouts/" + std::to_string(id) + "/live");
   // Read until frames flow, then ask REST while the broadcast runs.
-  int frames = 0;
-  while (frames < 25) {
-    auto m = v.read();
-    ASSERT_TRUE(m.has_value());
-    if (m->binary) ++frames;
-  }
+  ASSERT_NO_FATAL_FAILURE(read_binaries(v, 25));
   const auto during = bout(id);
   EXPECT_EQ(during["status"], "running");
   EXPECT_TRUE(during["live"].get<bool>());
@@ -203,12 +183,7 @@ TEST_F(LiveTest, ALateJoinerStartsAtAKeyframeAndGoesOnLive) {
   start();
   const auto id = challenge(4);
   ws_viewer first(port, "/api/bouts/" + std::to_string(id) + "/live");
-  int frames = 0;
-  while (frames < 90) {  // about 1.8 s in
-    auto m = first.read();
-    ASSERT_TRUE(m.has_value());
-    if (m->binary) ++frames;
-  }
+  ASSERT_NO_FATAL_FAILURE(read_binaries(first, 90));  // about 1.8 s in
   ws_viewer late(port, "/api/bouts/" + std::to_string(id) + "/live");
   const auto log = watch(late);
   ASSERT_FALSE(log.frames.empty());
@@ -314,8 +289,8 @@ TEST_F(LiveTest, TheTvShowsOneBoutAfterAnother) {
   EXPECT_NE((*two.result)["bout"]["id"], first_id);
   EXPECT_EQ(two.decode_error, "");
   // The CLI's tv, told to stop after one bout, prints that bout's JSON.
-  const auto cli = sodasumo(dir, {"tv", "--bouts", "1", "--json", "--server",
-                                  "http://127.0.0.1:" + std::to_string(port)});
+  const auto cli = run_cli(dir.path(), "http://127.0.0.1:" + std::to_string(port),
+                           "tv --bouts 1 --json");
   EXPECT_EQ(cli.code, 0) << cli.err;
   EXPECT_EQ(nlohmann::json::parse(cli.out)["status"], "done") << cli.out;
 }
@@ -337,12 +312,7 @@ TEST_F(LiveTest, AGracefulStopStoresTheResultOfABoutBeingBroadcast) {
   start();
   const auto id = challenge(20);
   ws_viewer v(port, "/api/bouts/" + std::to_string(id) + "/live");
-  int frames = 0;
-  while (frames < 10) {
-    auto m = v.read();
-    ASSERT_TRUE(m.has_value());
-    if (m->binary) ++frames;
-  }
+  ASSERT_NO_FATAL_FAILURE(read_binaries(v, 10));
   server->stop();
   // The close frame (1001, going away) arrives; the TCP teardown after it may
   // not finish, as the stopped server's IO threads are gone by then.
@@ -360,7 +330,7 @@ TEST_F(LiveTest, TheCliWatchesALiveBoutWithProgressLinesWhenNotOnATerminal) {
   start();
   const auto id = challenge(2);
   const auto url = "http://127.0.0.1:" + std::to_string(port);
-  const auto r = sodasumo(dir, {"watch", std::to_string(id), "--server", url});
+  const auto r = run_cli(dir.path(), url, "watch " + std::to_string(id));
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("bout " + std::to_string(id) + ": Bulldozer (left) v Crab Scuttler (right), live"),
             std::string::npos)
@@ -368,10 +338,10 @@ TEST_F(LiveTest, TheCliWatchesALiveBoutWithProgressLinesWhenNotOnATerminal) {
   EXPECT_NE(r.out.find("  2 s  frame 100/101"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("result: "), std::string::npos) << r.out;
   // A finished bout, as a replay, in JSON: its stored object.
-  const auto j = sodasumo(dir, {"watch", std::to_string(id), "--server", url, "--speed", "8", "--json"});
+  const auto j = run_cli(dir.path(), url, "watch " + std::to_string(id) + " --speed 8 --json");
   EXPECT_EQ(j.code, 0) << j.err;
   EXPECT_EQ(nlohmann::json::parse(j.out)["result"], bout(id)["result"]);
-  const auto missing = sodasumo(dir, {"watch", "999999", "--server", url});
+  const auto missing = run_cli(dir.path(), url, "watch 999999");
   EXPECT_EQ(missing.code, 1);
   EXPECT_NE(missing.err.find("there is no bout 999999"), std::string::npos) << missing.err;
 }

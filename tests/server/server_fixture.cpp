@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -54,6 +55,21 @@ void running_server::stop() {
   if (!thread_.joinable()) return;
   app_->stop();
   thread_.join();
+}
+
+cli_result run_cli(const std::filesystem::path& dir, const std::string& server_url,
+                   const std::string& args) {
+  const auto out = dir / "out.txt", err = dir / "err.txt";
+  const std::string cmd = "XDG_CONFIG_HOME='" + (dir / "config").string() + "' " + SODA_CLI_BINARY +
+                          " --server " + server_url + " " + args + " >'" + out.string() + "' 2>'" +
+                          err.string() + "'";
+  const int status = std::system(cmd.c_str());
+  cli_result r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream o(out), e(err);
+  r.out.assign(std::istreambuf_iterator<char>(o), {});
+  r.err.assign(std::istreambuf_iterator<char>(e), {});
+  return r;
 }
 
 std::string register_account(unsigned short port, const std::string& name) {

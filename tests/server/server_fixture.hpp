@@ -52,6 +52,16 @@ http_result upload(unsigned short port, const std::string& token, const std::str
 bool wait_for(const std::function<bool()>& done, double seconds);
 
 std::filesystem::path project_model_path(const std::string& name);
+
+struct cli_result {
+  int code = -1;
+  std::string out, err;
+};
+// The real CLI binary, `sodasumo --server URL ARGS` (ARGS is shell text),
+// with its config home and its output files in `dir`, so stdout is not a
+// terminal and no test shares another's stored token.
+cli_result run_cli(const std::filesystem::path& dir, const std::string& server_url,
+                   const std::string& args);
 std::string read_text(const std::filesystem::path& p);
 
 // The server binary as a child process.

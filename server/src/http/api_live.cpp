@@ -53,10 +53,12 @@ std::variant<watch_target, reply> api::websocket_target(const request& req,
       t.speed = speed;
     }
   }
-  if (!s_.live.admit()) {
+  auto ticket = s_.live.admit();
+  if (!ticket) {
     return error_reply(req, status::service_unavailable, "too_many_viewers",
                        "the server has as many viewers as it takes; try again later");
   }
+  t.ticket = std::move(*ticket);
   return t;
 }
 

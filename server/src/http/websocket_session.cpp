@@ -13,9 +13,7 @@ namespace websocket = beast::websocket;
 
 websocket_session::websocket_session(net::ip::tcp::socket&& socket, live::live_service& live,
                                      metrics& stats, watch_target target, queue_limits limits)
-    : ws_(std::move(socket)), live_(live), stats_(stats), target_(target), limits_(limits) {}
-
-websocket_session::~websocket_session() { live_.leave(); }
+    : ws_(std::move(socket)), live_(live), stats_(stats), target_(std::move(target)), limits_(limits) {}
 
 void websocket_session::run(request req) {
   beast::get_lowest_layer(ws_).expires_never();  // the websocket has its own timeouts

@@ -28,6 +28,7 @@ struct watch_target {
   bool tv = false;
   storage::row_id bout = 0;
   double speed = 1;
+  live::live_service::viewer_ticket ticket;  // held for the session's life
 };
 
 struct queue_limits {
@@ -44,10 +45,9 @@ struct queue_limits {
 class websocket_session : public live::viewer,
                           public std::enable_shared_from_this<websocket_session> {
  public:
-  // The viewer has been admitted (live_service::admit); the session leaves when it ends.
+  // The viewer has been admitted (target.ticket); it leaves when the session ends.
   websocket_session(boost::asio::ip::tcp::socket&& socket, live::live_service& live,
                     metrics& stats, watch_target target, queue_limits limits = {});
-  ~websocket_session() override;
 
   void run(request req);
 

@@ -114,18 +114,17 @@ void live_service::on_stored(const storage::bout_record& b) {
   }
 }
 
-bool live_service::admit() {
-  if (viewers_.fetch_add(1) >= limits_.max_viewers) {
-    viewers_.fetch_sub(1);
-    return false;
+std::optional<live_service::viewer_ticket> live_service::admit() {
+  if (viewers_->fetch_add(1) >= limits_.max_viewers) {
+    viewers_->fetch_sub(1);
+    return std::nullopt;
   }
   stats_.add_viewers(1);
-  return true;
-}
-
-void live_service::leave() {
-  viewers_.fetch_sub(1);
-  stats_.add_viewers(-1);
+  // metrics outlives every session (it is built before the io_context).
+  return viewer_ticket(nullptr, [count = viewers_, stats = &stats_](const void*) {
+    count->fetch_sub(1);
+    stats->add_viewers(-1);
+  });
 }
 
 void live_service::await(storage::row_id id, std::shared_ptr<viewer> v, std::string channel) {

@@ -45,9 +45,12 @@ class live_service : public bouts::broadcaster {
   void on_stored(const storage::bout_record& b);
 
   // ---- viewers (IO threads)
-  // Counts a viewer in; false when the server is full.
-  bool admit();
-  void leave();
+  // Counts a viewer in: nothing when the server is full. The viewer leaves
+  // when the last copy of its ticket goes. The count is shared rather than
+  // the service's own, since a session may outlive the service (sessions go
+  // with the io_context, which is destroyed after it).
+  using viewer_ticket = std::shared_ptr<const void>;
+  std::optional<viewer_ticket> admit();
   // The bout must exist. `speed` applies to a finished bout.
   void watch_bout(storage::row_id id, double speed, std::shared_ptr<viewer> v);
   void watch_tv(std::shared_ptr<viewer> v) { tv_.add(std::move(v)); }
@@ -77,7 +80,7 @@ class live_service : public bouts::broadcaster {
   std::map<storage::row_id, std::function<void()>> finishers_;
   std::multimap<storage::row_id, std::pair<std::weak_ptr<viewer>, std::string>> waiting_;
   bool stopped_ = false;
-  std::atomic<int> viewers_{0};
+  std::shared_ptr<std::atomic<int>> viewers_ = std::make_shared<std::atomic<int>>(0);
   tv_channel tv_;
 };
 

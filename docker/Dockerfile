@@ -1,5 +1,6 @@
 # The server as the README runs it: Debian 12, the same setup script, a
-# Release build, the project's own models seeded, the database on a volume.
+# Release build, the project's own models seeded, the web client at /, the
+# database on a volume.
 # Build from the repository root: docker build -f docker/Dockerfile .
 FROM debian:12
 WORKDIR /src
@@ -10,7 +11,8 @@ RUN bash scripts/setup.sh \
  && rm -rf /var/lib/apt/lists/*
 ENV SODASUMO_LISTEN=0.0.0.0:8080 \
     SODASUMO_DB=/data/sodasumo.db \
-    SODASUMO_SEED_MODELS=/src/models
+    SODASUMO_SEED_MODELS=/src/models \
+    SODASUMO_WEB_ROOT=/src/web
 VOLUME /data
 EXPOSE 8080
 STOPSIGNAL SIGTERM

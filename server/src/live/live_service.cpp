@@ -20,6 +20,14 @@ nlohmann::json error_json(std::string_view code, const std::string& message) {
   return {{"type", "error"}, {"error", {{"code", code}, {"message", message}}}};
 }
 
+void tell_failed(viewer& v, const storage::bout_record& b) {
+  v.deliver(control_message(error_json("bout_failed", "bout " + std::to_string(b.id) +
+                                                          " failed: " +
+                                                          b.error.value_or("unknown error"))
+                                .dump()));
+  v.close(1000, "bout failed");
+}
+
 }  // namespace
 
 live_service::live_service(boost::asio::io_context& ioc, storage::store& store,
@@ -105,11 +113,7 @@ void live_service::on_stored(const storage::bout_record& b) {
     if (stored.status == "done") {
       play_replay(stored, 1.0, v);
     } else {
-      v->deliver(control_message(
-          error_json("bout_failed", "bout " + std::to_string(b.id) + " failed: " +
-                                        stored.error.value_or("unknown error"))
-              .dump()));
-      v->close(1000, "bout failed");
+      tell_failed(*v, stored);
     }
   }
 }
@@ -169,11 +173,7 @@ void live_service::watch_bout(storage::row_id id, double speed, std::shared_ptr<
   }
   if (!ours) return;
   if (b->status == "done") return play_replay(*b, speed, v);
-  v->deliver(control_message(
-      error_json("bout_failed", "bout " + std::to_string(id) + " failed: " +
-                                    b->error.value_or("unknown error"))
-          .dump()));
-  v->close(1000, "bout failed");
+  tell_failed(*v, *b);
 }
 
 void live_service::play_replay(const storage::bout_record& b, double speed,

@@ -53,6 +53,7 @@ add_library(sodasumo_server_lib STATIC
   src/http/websocket_session.cpp
   src/live/frame_tape.cpp
   src/live/broadcast.cpp
+  src/live/viewer_group.cpp
   src/live/tv_channel.cpp
   src/live/live_service.cpp
   src/http/http_session.cpp

@@ -195,6 +195,31 @@ TEST_F(LiveTest, ALateJoinerStartsAtAKeyframeAndGoesOnLive) {
   expect_whole_bout(log, stored_replay(id));
 }
 
+TEST_F(LiveTest, ManyViewersSharingStrandsEachGetTheWholeStreamInOrder) {
+  // More viewers than the live service has viewer strands, so that several
+  // share each one and a frame reaches a strand's viewers in one post.
+  start();
+  const auto id = challenge(3);
+  const auto target = "/api/bouts/" + std::to_string(id) + "/live";
+  std::vector<std::unique_ptr<ws_viewer>> viewers;
+  for (int i = 0; i < 20; ++i) viewers.push_back(std::make_unique<ws_viewer>(port, target));
+  ASSERT_NO_FATAL_FAILURE(read_binaries(*viewers.front(), 25));
+  EXPECT_EQ(bout(id)["viewers"].get<int>(), 20);
+  // The first one's header went by above: it only says when the bout is over.
+  ASSERT_TRUE(watch(*viewers.front()).result.has_value());
+  const auto stored = stored_replay(id);
+  for (std::size_t i = 1; i < viewers.size(); ++i) {
+    const auto log = watch(*viewers[i]);
+    SCOPED_TRACE("viewer " + std::to_string(i));
+    ASSERT_FALSE(log.frames.empty());
+    EXPECT_EQ(log.skipped, 0);
+    for (std::size_t f = 1; f < log.frames.size(); ++f) {
+      ASSERT_EQ(log.frames[f], log.frames[f - 1] + 1);
+    }
+    expect_whole_bout(log, stored);
+  }
+}
+
 TEST_F(LiveTest, AFinishedBoutPlaysAsAReplayAtTheAskedSpeed) {
   start();
   const auto id = challenge(4, false);

@@ -62,7 +62,8 @@ void http_session::on_read(beast::error_code ec, std::size_t) {
     auto target = api_.websocket_target(req_, match);
     if (auto* refused = std::get_if<reply>(&target)) return send(std::move(*refused));
     stats_.record_request(route_, 101, std::chrono::steady_clock::now() - started_);
-    std::make_shared<websocket_session>(stream_.release_socket(), api_.live(), stats_,
+    std::make_shared<websocket_session>(stream_.release_socket(), api_.live().viewer_strand(),
+                                        api_.live(), stats_,
                                         std::move(std::get<watch_target>(target)))
         ->run(std::move(req_));
     return;

@@ -1,5 +1,6 @@
 #include "http/websocket_session.hpp"
 
+#include <boost/asio/bind_allocator.hpp>
 #include <boost/asio/dispatch.hpp>
 #include <boost/asio/post.hpp>
 #include <nlohmann/json.hpp>
@@ -11,15 +12,43 @@ namespace beast = boost::beast;
 namespace net = boost::asio;
 namespace websocket = beast::websocket;
 
-websocket_session::websocket_session(net::ip::tcp::socket&& socket, live::live_service& live,
-                                     metrics& stats, watch_target target, queue_limits limits)
-    : ws_(std::move(socket)), live_(live), stats_(stats), target_(std::move(target)), limits_(limits) {}
+namespace {
+
+// Nothing is pending on the socket at the upgrade, so its descriptor can
+// change hands. On failure the result is closed, and the accept fails.
+websocket_session::socket_type onto(net::ip::tcp::socket&& socket,
+                                    const websocket_session::strand_type& strand) {
+  websocket_session::socket_type moved(strand);
+  beast::error_code ec;
+  const auto protocol = socket.local_endpoint(ec).protocol();
+  if (ec) return moved;
+  const auto fd = socket.release(ec);
+  if (!ec) moved.assign(protocol, fd, ec);
+  return moved;
+}
+
+}  // namespace
+
+websocket_session::websocket_session(net::ip::tcp::socket&& socket, strand_type strand,
+                                     live::live_service& live, metrics& stats, watch_target target,
+                                     queue_limits limits)
+    : strand_(std::move(strand)),
+      ws_(onto(std::move(socket), strand_)),
+      live_(live),
+      stats_(stats),
+      target_(std::move(target)),
+      limits_(limits) {}
 
 void websocket_session::run(request req) {
-  beast::get_lowest_layer(ws_).expires_never();  // the websocket has its own timeouts
+  net::dispatch(ws_.get_executor(), [self = shared_from_this(), req = std::move(req)]() mutable {
+    self->do_accept(std::move(req));
+  });
+}
+
+void websocket_session::do_accept(request req) {
   beast::error_code ignored;
-  beast::get_lowest_layer(ws_).socket().set_option(
-      net::socket_base::send_buffer_size(limits_.socket_send_buffer), ignored);
+  ws_.next_layer().set_option(net::socket_base::send_buffer_size(limits_.socket_send_buffer),
+                              ignored);
   websocket::stream_base::timeout t;
   t.handshake_timeout = std::chrono::seconds(30);
   t.idle_timeout = limits_.idle_timeout;
@@ -67,7 +96,7 @@ void websocket_session::on_read(beast::error_code ec, std::size_t) {
 }
 
 void websocket_session::deliver(live::outgoing m) {
-  net::post(ws_.get_executor(), beast::bind_front_handler(&websocket_session::on_deliver,
+  net::post(ws_.get_executor(), beast::bind_front_handler(&websocket_session::deliver_on_strand,
                                                           shared_from_this(), std::move(m)));
 }
 
@@ -89,7 +118,7 @@ void websocket_session::close(int code, std::string reason) {
   });
 }
 
-void websocket_session::on_deliver(live::outgoing m) {
+void websocket_session::deliver_on_strand(live::outgoing m) {
   if (closed_ || close_when_drained_) return;
   if (m.droppable()) {
     if (skipping_) {
@@ -150,7 +179,9 @@ void websocket_session::do_write() {
   const auto& m = queue_.front();
   ws_.binary(m.binary());
   ws_.async_write(net::buffer(*m.bytes),
-                  beast::bind_front_handler(&websocket_session::on_write, shared_from_this()));
+                  net::bind_allocator(
+                      handler_allocator<char>(write_memory_),
+                      beast::bind_front_handler(&websocket_session::on_write, shared_from_this())));
 }
 
 void websocket_session::on_write(beast::error_code ec, std::size_t) {

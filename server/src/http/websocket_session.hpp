@@ -1,6 +1,9 @@
-// One WebSocket viewer (docs/live.md), on its own strand, like Beast's
-// chat-multi: messages arrive already serialised and shared; the session
-// queues pointers to them and writes one at a time.
+// One WebSocket viewer (docs/live.md), like Beast's chat-multi: messages
+// arrive already serialised and shared; the session queues pointers to them
+// and writes one at a time. Its strand is one of the live service's few viewer
+// strands, shared with other viewers, so that a broadcast hands each frame to
+// a strand once rather than to each viewer (live/viewer_group.hpp). The
+// WebSocket runs over a plain socket: it has its own timeouts.
 //
 // The queue is bounded (queue_limits). When a frame would pass the bound, the
 // queued frames are dropped and the viewer resumes at the next keyframe, after
@@ -18,6 +21,7 @@
 #include <boost/beast/core.hpp>
 #include <boost/beast/websocket.hpp>
 
+#include "http/handler_memory.hpp"
 #include "http/response.hpp"
 #include "live/live_service.hpp"
 #include "metrics.hpp"
@@ -46,20 +50,29 @@ class websocket_session : public live::viewer,
                           public std::enable_shared_from_this<websocket_session> {
  public:
   // The viewer has been admitted (target.ticket); it leaves when the session ends.
-  websocket_session(boost::asio::ip::tcp::socket&& socket, live::live_service& live,
-                    metrics& stats, watch_target target, queue_limits limits = {});
+  // The socket moves onto `strand`.
+  using strand_type = live::live_service::strand_type;
+  // A concrete executor type: the write path is the hot one, and a
+  // type-erased executor costs a copy and an indirection per operation.
+  using socket_type = boost::asio::basic_stream_socket<boost::asio::ip::tcp, strand_type>;
+
+  websocket_session(boost::asio::ip::tcp::socket&& socket, strand_type strand,
+                    live::live_service& live, metrics& stats, watch_target target,
+                    queue_limits limits = {});
 
   void run(request req);
 
+  boost::asio::any_io_executor executor() const override { return strand_; }
+  void deliver_on_strand(live::outgoing m) override;
   void deliver(live::outgoing m) override;
   void bout_over() override;
   void close(int code, std::string reason) override;
 
  private:
+  void do_accept(request req);
   void on_accept(boost::beast::error_code ec);
   void do_read();
   void on_read(boost::beast::error_code ec, std::size_t bytes);
-  void on_deliver(live::outgoing m);
   void push(live::outgoing m);
   void drop_queued_frames(int incoming_frame);
   void clear_queue();
@@ -67,12 +80,14 @@ class websocket_session : public live::viewer,
   void on_write(boost::beast::error_code ec, std::size_t bytes);
   void maybe_close();
 
-  boost::beast::websocket::stream<boost::beast::tcp_stream> ws_;
+  const strand_type strand_;
+  boost::beast::websocket::stream<socket_type> ws_;
   boost::beast::flat_buffer in_;
   live::live_service& live_;
   metrics& stats_;
   watch_target target_;
   queue_limits limits_;
+  handler_memory write_memory_;
   std::deque<live::outgoing> queue_;
   std::size_t queued_bytes_ = 0;
   bool writing_ = false;

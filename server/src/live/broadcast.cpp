@@ -25,9 +25,7 @@ void broadcast::start() {
   net::dispatch(strand_, [self = shared_from_this()] {
     self->started_ = clock::now();
     self->released_ = 0;
-    for (auto& w : self->viewers_) {
-      if (auto v = w.lock()) v->deliver({self->tape_.header(), message_role::header, 0, nullptr});
-    }
+    for (auto& g : self->groups_) g->send({self->tape_.header(), message_role::header, 0, nullptr});
     self->tick();
   });
 }
@@ -35,42 +33,46 @@ void broadcast::start() {
 void broadcast::attach(std::shared_ptr<viewer> v, std::string channel) {
   net::dispatch(strand_, [self = shared_from_this(), v = std::move(v), channel = std::move(channel)] {
     if (self->over_) return;
-    self->prune();
-    self->catch_up(*v, channel);
-    self->viewers_.push_back(v);
-    self->viewer_count_.store(static_cast<int>(self->viewers_.size()), std::memory_order_relaxed);
+    self->group_of(*v).join(v, self->catch_up(channel));
   });
 }
 
-void broadcast::catch_up(viewer& v, const std::string& channel) {
+viewer_group& broadcast::group_of(const viewer& v) {
+  const auto ex = v.executor();
+  for (auto& g : groups_) {
+    if (g->executor() == ex) return *g;
+  }
+  return *groups_.emplace_back(std::make_shared<viewer_group>(ex, viewer_count_));
+}
+
+std::vector<outgoing> broadcast::catch_up(const std::string& channel) const {
   nlohmann::json hello{{"type", "bout"},
                        {"mode", info_.mode},
                        {"speed", info_.speed},
-                       {"viewers", viewers_.size() + 1},
+                       {"viewers", viewers() + 1},
                        {"bout", info_.bout}};
   if (!channel.empty()) hello["channel"] = channel;
-  v.deliver(control_message(hello.dump()));
-  if (released_ < 0) return;  // the header goes out at start()
-  v.deliver({tape_.header(), message_role::header, 0, nullptr});
-  if (released_ == 0) return;
+  std::vector<outgoing> out{control_message(hello.dump())};
+  if (released_ < 0) return out;  // the header goes out at start()
+  out.push_back({tape_.header(), message_role::header, 0, nullptr});
+  if (released_ == 0) return out;
   const int key = tape_.keyframe_at_or_before(released_);
   int from = 1;
   if (key > 0) {
-    v.deliver({tape_.record(key).bytes, message_role::keyframe, key, nullptr});
+    out.push_back({tape_.record(key).bytes, message_role::keyframe, key, nullptr});
     from = key + 1;
   }
   for (int f = from; f <= released_; ++f) {
     const auto& r = tape_.record(f);
-    v.deliver({r.bytes, r.keyframe ? message_role::keyframe : message_role::delta, f, nullptr});
+    out.push_back({r.bytes, r.keyframe ? message_role::keyframe : message_role::delta, f, nullptr});
   }
+  return out;
 }
 
 void broadcast::tick() {
   if (over_) return;
   const auto elapsed = clock::now() - started_;
   const auto due = std::min<long long>(tape_.frames(), elapsed / period_);
-  const bool any = released_ < due;
-  if (any) prune();
   while (released_ < due) send_frame(++released_);
   if (released_ == tape_.frames()) {
     if (!last_frame_reported_) {
@@ -92,14 +94,7 @@ void broadcast::tick() {
 void broadcast::send_frame(int f) {
   const auto& r = tape_.record(f);
   const outgoing m{r.bytes, r.keyframe ? message_role::keyframe : message_role::delta, f, nullptr};
-  for (auto& w : viewers_) {
-    if (auto v = w.lock()) v->deliver(m);
-  }
-}
-
-void broadcast::prune() {
-  std::erase_if(viewers_, [](const std::weak_ptr<viewer>& w) { return w.expired(); });
-  viewer_count_.store(static_cast<int>(viewers_.size()), std::memory_order_relaxed);
+  for (auto& g : groups_) g->send(m);
 }
 
 void broadcast::complete(nlohmann::json final_bout, std::function<void()> after) {
@@ -114,15 +109,8 @@ void broadcast::complete(nlohmann::json final_bout, std::function<void()> after)
     const outgoing trailer{self->tape_.trailer(), message_role::trailer, self->tape_.frames(),
                            self->tape_.final_keyframe()};
     const auto result = control_message(nlohmann::json{{"type", "result"}, {"bout", final_bout}}.dump());
-    for (auto& w : self->viewers_) {
-      if (auto v = w.lock()) {
-        v->deliver(trailer);
-        v->deliver(result);
-        v->bout_over();
-      }
-    }
-    self->viewers_.clear();
-    self->viewer_count_.store(0, std::memory_order_relaxed);
+    for (auto& g : self->groups_) g->finish({trailer, result});
+    self->groups_.clear();
     if (after) after();
   });
 }
@@ -132,11 +120,8 @@ void broadcast::abort(int code, std::string reason) {
     if (self->over_) return;
     self->over_ = true;
     self->timer_.cancel();
-    for (auto& w : self->viewers_) {
-      if (auto v = w.lock()) v->close(code, reason);
-    }
-    self->viewers_.clear();
-    self->viewer_count_.store(0, std::memory_order_relaxed);
+    for (auto& g : self->groups_) g->close(code, reason);
+    self->groups_.clear();
   });
 }
 

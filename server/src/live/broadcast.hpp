@@ -8,6 +8,8 @@
 // waits for complete(), which sends the trailer and the `result` message.
 // Without an `on_last_frame` (a replay: the result is known) it completes
 // itself with `info.bout`.
+// The viewers are kept in groups by the strand they run on (viewer_group):
+// a frame is posted once per group, not once per viewer.
 // All state below is touched only on the strand; viewers() and the
 // constants may be read from any thread.
 #pragma once
@@ -26,6 +28,7 @@
 
 #include "live/frame_tape.hpp"
 #include "live/viewer.hpp"
+#include "live/viewer_group.hpp"
 #include "storage/records.hpp"
 
 namespace soda::server::live {
@@ -49,21 +52,22 @@ class broadcast : public std::enable_shared_from_this<broadcast> {
   // keyframe and the deltas since, then goes on live.
   void attach(std::shared_ptr<viewer> v, std::string channel = {});
   // The result is stored: the trailer and `result` go out, then bout_over(),
-  // then `after` runs (on the strand, so after every viewer has them queued).
+  // then `after` runs (on the strand, once they are posted to every group,
+  // so whatever `after` leads to reaches a viewer behind them).
   void complete(nlohmann::json final_bout, std::function<void()> after = {});
   // Stopping: close every viewer with `code`.
   void abort(int code, std::string reason);
 
   const broadcast_info& info() const { return info_; }
-  int viewers() const { return viewer_count_.load(std::memory_order_relaxed); }
+  int viewers() const { return viewer_count_->load(std::memory_order_relaxed); }
   std::chrono::steady_clock::time_point started() const { return started_; }
   int frames() const { return tape_.frames(); }
 
  private:
   void tick();
   void send_frame(int f);
-  void catch_up(viewer& v, const std::string& channel);
-  void prune();
+  std::vector<outgoing> catch_up(const std::string& channel) const;
+  viewer_group& group_of(const viewer& v);
 
   boost::asio::strand<boost::asio::any_io_executor> strand_;
   boost::asio::steady_timer timer_;
@@ -75,8 +79,8 @@ class broadcast : public std::enable_shared_from_this<broadcast> {
   int released_ = -1;  // frames sent; -1 before start
   bool last_frame_reported_ = false;
   bool over_ = false;
-  std::vector<std::weak_ptr<viewer>> viewers_;
-  std::atomic<int> viewer_count_{0};
+  std::vector<std::shared_ptr<viewer_group>> groups_;
+  std::shared_ptr<std::atomic<int>> viewer_count_ = std::make_shared<std::atomic<int>>(0);
 };
 
 }  // namespace soda::server::live

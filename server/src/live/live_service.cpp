@@ -33,7 +33,16 @@ void tell_failed(viewer& v, const storage::bout_record& b) {
 live_service::live_service(boost::asio::io_context& ioc, storage::store& store,
                            bouts::replay_service& replays, metrics& stats, live_limits limits)
     : ioc_(ioc), store_(store), replays_(replays), stats_(stats), limits_(limits),
-      tv_(ioc, *this, store) {}
+      tv_(ioc, *this, store) {
+  for (std::size_t i = 0; i < viewer_strand_count; ++i) {
+    viewer_strands_.push_back(boost::asio::make_strand(ioc));
+  }
+}
+
+live_service::strand_type live_service::viewer_strand() {
+  return viewer_strands_[next_strand_.fetch_add(1, std::memory_order_relaxed) %
+                         viewer_strand_count];
+}
 
 bool live_service::has_room() const {
   std::scoped_lock lock(mutex_);

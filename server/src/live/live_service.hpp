@@ -16,6 +16,7 @@
 #include <optional>
 
 #include <boost/asio/io_context.hpp>
+#include <boost/asio/strand.hpp>
 
 #include "bouts/broadcaster.hpp"
 #include "bouts/replay_service.hpp"
@@ -54,6 +55,10 @@ class live_service : public bouts::broadcaster {
   // The bout must exist. `speed` applies to a finished bout.
   void watch_bout(storage::row_id id, double speed, std::shared_ptr<viewer> v);
   void watch_tv(std::shared_ptr<viewer> v) { tv_.add(std::move(v)); }
+  // The strand a new viewer runs on: viewers share a few strands in turn, so
+  // that a broadcast posts a frame once per strand (viewer_group).
+  using strand_type = boost::asio::strand<boost::asio::io_context::executor_type>;
+  strand_type viewer_strand();
   // For REST: how many watch the bout's broadcast; nothing if it is not live.
   std::optional<int> viewers_of(storage::row_id id) const;
 
@@ -81,6 +86,11 @@ class live_service : public bouts::broadcaster {
   std::multimap<storage::row_id, std::pair<std::weak_ptr<viewer>, std::string>> waiting_;
   bool stopped_ = false;
   std::shared_ptr<std::atomic<int>> viewers_ = std::make_shared<std::atomic<int>>(0);
+  // More strands than IO threads, so that the viewers of a big bout spread
+  // over every thread; few enough that a frame is only a few posts.
+  static constexpr std::size_t viewer_strand_count = 8;
+  std::vector<strand_type> viewer_strands_;
+  std::atomic<std::size_t> next_strand_{0};
   tv_channel tv_;
 };
 

@@ -1,12 +1,15 @@
 // What a broadcast sends its viewers, and the interface a viewer offers.
 // Messages are immutable and shared: a frame is serialised once, whatever the
-// number of viewers. deliver() is called from a broadcast's strand and must
-// only queue (a WebSocket session posts onto its own strand); the order of
-// calls is the order of the stream.
+// number of viewers. Each viewer runs on a strand (executor()); viewers share
+// a few strands, so a broadcast hands a frame to each strand once and the
+// strand gives it to all its viewers (viewer_group). Every call only queues;
+// the order of calls is the order of the stream.
 #pragma once
 
 #include <memory>
 #include <string>
+
+#include <boost/asio/any_io_executor.hpp>
 
 #include "live/frame_tape.hpp"
 
@@ -35,6 +38,10 @@ struct outgoing {
 class viewer {
  public:
   virtual ~viewer() = default;
+  virtual boost::asio::any_io_executor executor() const = 0;
+  // On executor() only.
+  virtual void deliver_on_strand(outgoing m) = 0;
+  // From any thread: posts deliver_on_strand() onto executor().
   virtual void deliver(outgoing m) = 0;
   // The bout's last message has been delivered. A bout viewer then closes; a
   // TV viewer stays for the next bout.

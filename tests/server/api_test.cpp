@@ -358,4 +358,37 @@ TEST_F(ApiTest, SlowAndOversizedHeadersAreCutOffWithoutHurtingOthers) {
   expect_error(r, 431, "headers_too_large");
 }
 
+TEST_F(ApiTest, TheWebRootServesThePageAndNothingElseOfTheFolder) {
+  // A web root laid out like web/: the page's files beside its tests and
+  // packages, which must not be served.
+  const auto root = dir.path() / "web";
+  for (const char* sub : {"css", "js/pages", "test", "node_modules/ws"}) {
+    std::filesystem::create_directories(root / sub);
+  }
+  const std::vector<std::pair<const char*, const char*>> files{
+      {"index.html", "<!doctype html><title>shell</title>"}, {"css/app.css", "body{}"},
+      {"js/pages/tv.js", "export {};"}, {"test/e2e.test.mjs", "secret"},
+      {"node_modules/ws/package.json", "{}"}, {"package.json", "{}"}};
+  for (const auto& [name, text] : files) {
+    std::ofstream(root / name) << text;
+  }
+  auto c = test_config(dir.path() / "api.db");
+  c.ladder = false;
+  c.web_root = root.string();
+  start(std::move(c));
+
+  EXPECT_EQ(http_get(port, "/").body, "<!doctype html><title>shell</title>");
+  EXPECT_EQ(http_get(port, "/css/app.css").body, "body{}");
+  EXPECT_EQ(http_get(port, "/js/pages/tv.js").body, "export {};");
+  const auto route = http_get(port, "/models/3");  // a client-side route gets the shell
+  EXPECT_EQ(route.status, 200u);
+  EXPECT_EQ(route.body, "<!doctype html><title>shell</title>");
+  for (const char* hidden : {"/test/e2e.test.mjs", "/node_modules/ws/package.json", "/package.json",
+                             "/js/missing.js"}) {
+    SCOPED_TRACE(hidden);
+    expect_error(http_get(port, hidden), 404, "not_found");
+  }
+  expect_error(http_get(port, "/js/../package.json"), 400, "bad_request");
+}
+
 }  // namespace

@@ -43,6 +43,17 @@ void api::get_metrics(const request& req, const route_match&, responder respond)
                      "text/plain; version=0.0.4; charset=utf-8"));
 }
 
+namespace {
+
+// What the page loads: its shell and icon, css/ and js/. The web root also
+// holds the client's tests, benchmarks and node_modules, which stay private.
+bool is_page_file(std::string_view path) {
+  return path == "/" || path == "/index.html" || path == "/favicon.svg" ||
+         path.starts_with("/css/") || path.starts_with("/js/");
+}
+
+}  // namespace
+
 void api::static_file(const request& req, const route_match&, responder respond) const {
   auto path = std::string_view(req.target());
   path = path.substr(0, path.find('?'));
@@ -51,24 +62,24 @@ void api::static_file(const request& req, const route_match&, responder respond)
       path.find('\\') != std::string_view::npos || path.find('\0') != std::string_view::npos) {
     return respond(error_reply(req, status::bad_request, "bad_request", "that path is not allowed"));
   }
-  std::string file = s_.settings.web_root + std::string(path);
-  std::error_code ec;
-  if (path.back() == '/' || std::filesystem::is_directory(file, ec)) {
-    file += (path.back() == '/' ? "" : "/");
-    file += "index.html";
+  const auto shell = s_.settings.web_root + "/index.html";
+  std::string file;
+  if (path == "/") {
+    file = shell;
+  } else if (is_page_file(path)) {
+    file = s_.settings.web_root + std::string(path);
+  } else if (path.find('.') == std::string_view::npos) {
+    file = shell;  // a client-side route of the single-page app
+  } else {
+    return respond(error_reply(req, status::not_found, "not_found",
+                               "there is nothing at " + std::string(path)));
   }
   beast_http::file_body::value_type body;
   boost::beast::error_code bec;
   body.open(file.c_str(), boost::beast::file_mode::scan, bec);
-  if (bec) {
-    // A client-side route of the single-page app: serve its shell.
-    const auto shell = s_.settings.web_root + "/index.html";
-    if (path.find('.') == std::string_view::npos) body.open(shell.c_str(), boost::beast::file_mode::scan, bec);
-    if (bec) {
-      return respond(error_reply(req, status::not_found, "not_found",
-                                 "there is nothing at " + std::string(path)));
-    }
-    file = shell;
+  if (bec || std::filesystem::is_directory(file)) {
+    return respond(error_reply(req, status::not_found, "not_found",
+                               "there is nothing at " + std::string(path)));
   }
   const auto size = body.size();
   if (req.method() == beast_http::verb::head) {

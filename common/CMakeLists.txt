@@ -8,6 +8,10 @@ add_library(soda_common STATIC
   src/classic/body.cpp
   src/classic/broad_phase.cpp
   src/classic/link_forces.cpp
+  src/classic/link_forces_wide.cpp
+  src/classic/motion.cpp
+  src/classic/motion_wide.cpp
+  src/classic/wide.cpp
   src/classic/simulation.cpp
   src/box_grid.cpp
   src/pair_cache.cpp
@@ -19,6 +23,7 @@ add_library(soda_common STATIC
   src/arena/simulation.cpp
   src/replay_encoder.cpp
   src/replay_decoder.cpp
+  src/trajectory_hash_wide.cpp
 )
 target_include_directories(soda_common PUBLIC include PRIVATE src)
 target_link_libraries(soda_common

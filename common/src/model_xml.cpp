@@ -34,14 +34,23 @@ struct failure {
 
 class reader {
  public:
-  reader(std::string_view text, const model_limits& limits) : text_(text), limits_(limits) {
-    for (std::size_t i = 0; i < text.size(); ++i)
-      if (text[i] == '\n') line_starts_.push_back(i + 1);
-  }
+  reader(std::string_view text, const model_limits& limits) : text_(text), limits_(limits) {}
+
+  // Where an error is, spelled out (at()) only if there is one: a well-formed
+  // model needs no line numbers.
+  struct place {
+    const std::string& id;
+    pugi::xml_node node;
+  };
 
   std::string line_of(const pugi::xml_node& n) const {
     const std::ptrdiff_t offset = n.offset_debug();
     if (offset < 0) return {};
+    if (!lines_indexed_) {
+      for (std::size_t i = 0; i < text_.size(); ++i)
+        if (text_[i] == '\n') line_starts_.push_back(i + 1);
+      lines_indexed_ = true;
+    }
     const auto after = std::upper_bound(line_starts_.begin(), line_starts_.end(),
                                         static_cast<std::size_t>(offset));
     return "line " + std::to_string(1 + (after - line_starts_.begin()));
@@ -50,6 +59,7 @@ class reader {
   [[noreturn]] void fail(std::string where, std::string message) const {
     throw failure{{std::move(where), std::move(message)}};
   }
+  [[noreturn]] void fail(const place& p, std::string message) const { fail(at(p.id, p.node), std::move(message)); }
   [[noreturn]] void fail_at(const pugi::xml_node& n, std::string message) const {
     fail(line_of(n), std::move(message));
   }
@@ -80,7 +90,7 @@ class reader {
   // The number in field `name` of `object`, checked to lie in [lo, hi].
   double number(const pugi::xml_node& f, const std::string& id, const char* name, double lo,
                 double hi) const {
-    const std::string where = at(id, f);
+    const place where{id, f};
     const pugi::xml_node value = f.first_child();
     if (std::strcmp(value.name(), "double") != 0 && std::strcmp(value.name(), "int") != 0 &&
         std::strcmp(value.name(), "float") != 0)
@@ -154,7 +164,7 @@ class reader {
     std::set<int> node_ids;
     for (const pugi::xml_node& o : nodes_field.child("list").children("object")) {
       const std::string id = o.attribute("id").value();
-      const std::string where = at(id, o);
+      const place where{id, o};
       const double c = limits_.max_abs_coordinate, v = limits_.max_abs_velocity;
       if (auto n = id_number(id, "Mass")) {
         if (mass_index_.count(*n)) fail(where, "duplicate id " + id);
@@ -191,7 +201,7 @@ class reader {
   int end_ref(const pugi::xml_node& o, const char* which, const std::string& id) const {
     const pugi::xml_node f = field(o, which);
     if (!f) fail(at(id, o), std::string("missing end '") + which + "'");
-    const std::string where = at(id, f);
+    const place where{id, f};
     const pugi::xml_node ref = f.child("ref");
     const std::string target = ref.attribute("refid").value();
     if (!ref || target.empty()) fail(where, std::string("end '") + which + "' is not a <ref refid=\"Mass#n\"/>");
@@ -211,7 +221,7 @@ class reader {
     std::set<int> spring_ids, muscle_ids;
     for (const pugi::xml_node& o : springs_field.child("list").children("object")) {
       const std::string id = o.attribute("id").value();
-      const std::string where = at(id, o);
+      const place where{id, o};
       const auto s = id_number(id, "Spring");
       const std::optional<int> u = s ? std::nullopt : id_number(id, "Muscle");
       if (!s && !u) fail(where, "unexpected object '" + id + "' in the springs list (expected Spring#n or Muscle#n)");
@@ -236,7 +246,8 @@ class reader {
  private:
   std::string_view text_;
   const model_limits& limits_;
-  std::vector<std::size_t> line_starts_;  // offsets just after each newline
+  mutable std::vector<std::size_t> line_starts_;  // offsets just after each newline, once needed
+  mutable bool lines_indexed_ = false;
   std::map<int, int> mass_index_;  // Mass#n -> index in model::masses
   std::set<int> node_ids_;
 };

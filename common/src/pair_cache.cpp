@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
+
 #include "soda/swept_pairs.hpp"
 
 namespace soda {
@@ -21,6 +25,18 @@ bool pair_cache::fits(const classic::body& b, const std::vector<aabb>& ref) {
 
 bool pair_cache::inside(const std::vector<aabb>& boxes, const std::vector<aabb>& ref) {
   if (ref.size() != boxes.size()) return false;
+#ifdef __SSE2__
+  // Per axis, (b.min >= r.min, r.max >= b.max) as one compare of
+  // (b.min, r.max) with (r.min, b.max); false for NaN, as the scalar form.
+  __m128d ok = _mm_castsi128_pd(_mm_set1_epi64x(-1));
+  for (std::size_t i = 0; i < boxes.size(); ++i) {
+    const __m128d bx = _mm_loadu_pd(&boxes[i].min_x), by = _mm_loadu_pd(&boxes[i].min_y);
+    const __m128d rx = _mm_loadu_pd(&ref[i].min_x), ry = _mm_loadu_pd(&ref[i].min_y);
+    ok = _mm_and_pd(ok, _mm_cmpge_pd(_mm_move_sd(rx, bx), _mm_move_sd(bx, rx)));
+    ok = _mm_and_pd(ok, _mm_cmpge_pd(_mm_move_sd(ry, by), _mm_move_sd(by, ry)));
+  }
+  return _mm_movemask_pd(ok) == 3;
+#else
   bool ok = true;
   for (std::size_t i = 0; i < boxes.size(); ++i) {
     const aabb& b = boxes[i];
@@ -28,6 +44,7 @@ bool pair_cache::inside(const std::vector<aabb>& boxes, const std::vector<aabb>&
     ok &= (b.min_x >= r.min_x) & (b.max_x <= r.max_x) & (b.min_y >= r.min_y) & (b.max_y <= r.max_y);
   }
   return ok;
+#endif
 }
 
 void pair_cache::reference(const classic::body& b, std::vector<aabb>& ref) {

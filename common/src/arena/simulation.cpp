@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "soda/classic/ground.hpp"
 #include "soda/classic/motion.hpp"
 #include "soda/classic/muscle_length.hpp"
 #include "soda/classic/score.hpp"

@@ -77,6 +77,24 @@ void mass_boxes::compute(const body& b) {
 #endif
 }
 
+// compute()'s extent.min_x, in its order and with its selects: minpd(p, q)
+// is p < q ? p : q, which is also std::min(q, p); likewise max.
+double extent_min_x(const body& b) {
+  const double *x = b.x.data(), *old_x = b.old_x.data();
+  const auto min = [](double p, double q) { return p < q ? p : q; };
+  double e = min(old_x[0], x[0]);
+  for (std::size_t i = 0; i < b.size(); ++i) e = min(min(old_x[i], x[i]), e);
+  return e;
+}
+
+double extent_max_x(const body& b) {
+  const double *x = b.x.data(), *old_x = b.old_x.data();
+  const auto max = [](double p, double q) { return p > q ? p : q; };
+  double e = max(old_x[0], x[0]);
+  for (std::size_t i = 0; i < b.size(); ++i) e = max(max(old_x[i], x[i]), e);
+  return e;
+}
+
 void broad_phase::prepare(const body& left, const mass_boxes& left_box, const body& right,
                           const mass_boxes& right_box) {
   left_masses_.masses = &left_box;
@@ -93,8 +111,9 @@ void broad_phase::prepare(const body& left, const mass_boxes& left_box, const bo
   // Every case, and the swept test, needs a link's left end at or left of a
   // left mass (so of the left model's extent), or its right end at or right
   // of a right mass: the other links can pass for no mass this frame.
-  box_links(left_masses_, right, right_box, [&](const aabb& b) { return b.min_x <= left_box.extent.max_x; });
-  box_links(right_masses_, left, left_box, [&](const aabb& b) { return b.max_x >= right_box.extent.min_x; });
+  const double left_max = left_box.extent.max_x, right_min = right_box.extent.min_x;
+  box_links(left_masses_, right, right_box, [left_max](const aabb& b) { return b.min_x <= left_max; });
+  box_links(right_masses_, left, left_box, [right_min](const aabb& b) { return b.max_x >= right_min; });
 }
 
 template <class Reachable>

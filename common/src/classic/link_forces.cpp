@@ -7,6 +7,8 @@
 #include <emmintrin.h>
 #endif
 
+#include "link_forces_wide.hpp"
+#include "wide.hpp"
 #include "soda/classic/muscle_length.hpp"
 
 namespace soda::classic {
@@ -41,7 +43,7 @@ inline void add_one(double k, double rest, const double* pa, const double* pb, d
 
 }  // namespace
 
-link_forces::link_forces(const body& b) {
+link_forces::link_forces(const body& b) : wide_(wide::available()) {
   copy_links(b.springs, springs_.a, springs_.b, springs_.rest);
   copy_links(b.muscles, muscles_.a, muscles_.b, muscles_.rest);
   for (const link& s : b.muscles) {
@@ -85,7 +87,7 @@ void link_forces::add(double k, const link_set& s, const double* rest) {
   const std::uint32_t* ib = s.b.data();
   const double* xy = xy_.data();
   double* f = axy_.data();
-  std::size_t i = 0;
+  std::size_t i = wide_ ? wide::add_links(k, n, ia, ib, rest, xy, f) : 0;
 #ifdef __SSE2__
   // Two links per step, lane by lane the operations of add_one; its early
   // return becomes a zero mask. cmpneq is true for NaN, as != is.

@@ -37,11 +37,12 @@ int simulation::score() const {
 }
 
 void simulation::collide() {
-  // Nothing can touch, or cross, while the models' swept extents are apart.
+  // Nothing can touch, or cross, while the models' swept extents are apart;
+  // the boxes are only needed when they are not.
+  if (left_.size() == 0 || right_.size() == 0) return;
+  if (extent_max_x(left_) < extent_min_x(right_)) return;
   left_boxes_.compute(left_);
   right_boxes_.compute(right_);
-  if (left_.size() == 0 || right_.size() == 0) return;
-  if (left_boxes_.extent.max_x < right_boxes_.extent.min_x) return;
   if (use_broad_phase_) broad_.prepare(left_, left_boxes_, right_, right_boxes_);
   // The 2008 engine's own test: the boxes of the moved positions.
   const bool pass = !(left_.bounds.right < right_.bounds.left);

@@ -48,6 +48,12 @@ struct mass_boxes {
   void compute(const body& b);
 };
 
+// extent.max_x and extent.min_x of mass_boxes::compute(b), bit for bit, for a
+// b with masses, without the boxes: most frames only need to know that the
+// models are apart.
+double extent_max_x(const body& b);
+double extent_min_x(const body& b);
+
 class broad_phase {
  public:
   // Boxes the links of both models for this frame's pass, in both directions.

@@ -1,8 +1,9 @@
 // The Hooke forces of one model's springs and muscles in one frame: the same
 // numbers as apply_spring_force (spring_force.hpp) and muscle_length
 // (muscle_length.hpp) link by link, summed per mass in the same order, so
-// bit for bit the same accelerations, but computed two links at a time
-// (SSE2 lanes doing the same IEEE operations; no FMA).
+// bit for bit the same accelerations, but computed eight links at a time
+// where the CPU has AVX-512F (chosen at run time) and two at a time with SSE2
+// otherwise (lanes doing the same IEEE operations; no FMA).
 // Positions do not change while forces are summed, so a link's force never
 // depends on an earlier link's; only the sums do, and each mass's x and y
 // sums still see the links in order.
@@ -44,6 +45,7 @@ class link_forces {
   std::vector<double> muscle_amplitude_, muscle_sin_phase_, muscle_cos_phase_;
   std::vector<double> muscle_rest_;  // of this frame
   std::vector<double> xy_, axy_;     // positions and sums, x and y of each mass side by side
+  bool wide_ = false;                // eight links per step (link_forces_wide.hpp)
 };
 
 }  // namespace soda::classic

@@ -5,31 +5,9 @@
 #pragma once
 
 #include "soda/classic/body.hpp"
-#include "soda/classic/ground.hpp"
-#include "soda/classic/speed_limit.hpp"
 
 namespace soda::classic {
 
-inline void move_masses(body& b) {
-  b.bounds.reset();
-  const double f = b.friction, g = b.gravity;
-  for (std::size_t i = 0; i < b.size(); ++i) {
-    double vx = b.vx[i] + b.ax[i];
-    vx = vx - vx * f;
-    double vy = b.vy[i] + b.ay[i];
-    vy = vy - vy * f;
-    vy -= g;
-    vy = limit_speed(vy);
-    vx = limit_speed(vx);
-    double px = b.x[i] + vx;
-    double py = b.y[i] + vy;
-    apply_ground(px, py, vx, vy);
-    b.set_vx(i, vx);
-    b.set_vy(i, vy);
-    b.set_x(i, px);
-    b.set_y(i, py);
-    b.bounds.grow(px, py);
-  }
-}
+void move_masses(body& b);
 
 }  // namespace soda::classic

@@ -1,0 +1,21 @@
+// Eight links per step for link_forces (AVX-512F, chosen at run time): the
+// same IEEE operations per lane as the two-lane SSE2 loop and add_one in
+// link_forces.cpp, and the sums still taken link by link in index order, so
+// the same bits. Worth a second path because the loop is bound by the divider
+// (one sqrt and one division per link), whose throughput per lane is about
+// four times the SSE2 one on the machine the benchmarks ran on.
+// Callers check wide::available() (wide.hpp) first.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+namespace soda::classic::wide {
+
+// Adds the forces of links 0 .. 8*floor(n/8) - 1 (ends a[i], b[i], rest
+// lengths rest[i], stiffness k) to f, with positions and sums as (x, y) pairs
+// per mass in xy and f. Returns how many links it did.
+std::size_t add_links(double k, std::size_t n, const std::uint32_t* a, const std::uint32_t* b,
+                      const double* rest, const double* xy, double* f);
+
+}  // namespace soda::classic::wide

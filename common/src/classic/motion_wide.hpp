@@ -1,0 +1,17 @@
+// Eight masses per step for move_masses (AVX-512F, chosen at run time): lane
+// by lane the operations of motion.cpp's scalar and SSE2 code (branches as
+// masks). Callers check wide::available() (wide.hpp) first.
+#pragma once
+
+#include <cstddef>
+
+#include "soda/classic/body.hpp"
+
+namespace soda::classic::wide {
+
+// Moves masses 0 .. 8*floor(n/8) - 1 of b and grows b.bounds with them, lane
+// by lane: the box is right except that where +0.0 and -0.0 tie, either may
+// win (move_masses settles that). Returns how many masses it moved.
+std::size_t move_masses(body& b);
+
+}  // namespace soda::classic::wide

@@ -22,4 +22,9 @@ add_executable(sodasumo main.cpp)
 target_link_libraries(sodasumo PRIVATE sodasumo_cli_lib soda_warnings)
 if(SODA_STATIC_RUNTIME AND NOT SODA_SANITIZE)
   target_link_options(sodasumo PRIVATE -static-libstdc++ -static-libgcc)
+  # Position-dependent: the dynamic linker then applies ~200 relocations at
+  # start-up instead of ~5,600, and writes (so faults in) fewer of the binary's
+  # pages. Fully static is not an option: the client's getaddrinfo needs the
+  # shared glibc, and the linker warns about it.
+  target_link_options(sodasumo PRIVATE -no-pie)
 endif()

@@ -298,6 +298,19 @@ TEST_F(LiveTest, AViewerOfAQueuedLadderBoutWaitsAndWatchesItLive) {
   expect_whole_bout(log, stored_replay(id));
 }
 
+TEST_F(LiveTest, AnIdleTvSaysSoOnceAndThenEveryFewSeconds) {
+  start();  // no ladder: nothing to show
+  ws_viewer tv(port, "/api/tv");
+  int idle = 0;
+  const auto until = clock_type::now() + std::chrono::milliseconds(1500);
+  while (clock_type::now() < until) {
+    auto m = tv.read(std::chrono::duration_cast<std::chrono::milliseconds>(until - clock_type::now()));
+    if (!m) break;
+    if (!m->binary && m->json().value("type", "") == "idle") ++idle;
+  }
+  EXPECT_EQ(idle, 1);
+}
+
 TEST_F(LiveTest, TheTvShowsOneBoutAfterAnother) {
   start(true);
   ws_viewer tv(port, "/api/tv");

@@ -22,9 +22,8 @@ void tv_channel::add(std::shared_ptr<viewer> v) {
     viewers_.push_back(v);
     if (current_) {
       current_->attach(v, "tv");
-    } else {
+    } else if (!choose() && !current_) {
       v->deliver(control_message(R"({"type":"idle"})"));
-      choose();
     }
   });
 }
@@ -60,10 +59,10 @@ void tv_channel::prune() {
   std::erase_if(viewers_, [](const std::weak_ptr<viewer>& w) { return w.expired(); });
 }
 
-void tv_channel::choose() {
-  if (stopped_ || current_) return;
+bool tv_channel::choose() {
+  if (stopped_ || current_) return false;
   prune();
-  if (viewers_.empty()) return;  // nobody is watching: no need to ask for broadcasts
+  if (viewers_.empty()) return false;  // nobody is watching: no need to ask for broadcasts
   auto all = live_.broadcasts();
   std::shared_ptr<broadcast> pick;
   for (const auto& b : all) {
@@ -87,7 +86,7 @@ void tv_channel::choose() {
     for (auto& w : viewers_) {
       if (auto v = w.lock()) pick->attach(v, "tv");
     }
-    return;
+    return false;
   }
   if (!requested_) {
     try {
@@ -98,12 +97,14 @@ void tv_channel::choose() {
       spdlog::warn("tv: {}", e.what());
     }
   }
-  if (++idle_ticks_ % 3 == 1) {
+  const bool tell = ++idle_ticks_ % 3 == 1;
+  if (tell) {
     for (auto& w : viewers_) {
       if (auto v = w.lock()) v->deliver(control_message(R"({"type":"idle"})"));
     }
   }
   schedule_look();
+  return tell;
 }
 
 void tv_channel::schedule_look() {

@@ -33,7 +33,8 @@ class tv_channel {
   void stop();
 
  private:
-  void choose();
+  // True when it told every viewer that the channel is idle.
+  bool choose();
   void schedule_look();
   void prune();
 

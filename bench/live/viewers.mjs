@@ -10,11 +10,14 @@
 //     and `skipped` notices;
 //   - the server's resident memory at the start and the end of the window.
 // A 1-viewer run in the same invocation is the baseline; each size runs
-// --runs times and the medians are printed.
+// --runs times and the medians are printed. After each many-viewer run,
+// send_floor.c (compiled here with cc) sends messages of the same mean size
+// to as many loopback connections at the same pace with bare send() calls:
+// the kernel's share alone, which no server can go below (--floor 0 skips it).
 //
 //   node bench/live/viewers.mjs --server build/release/server/sodasumo-server \
-//        [--viewers 1000] [--stalled 10] [--seconds 30] [--runs 3]
-import { spawn } from 'node:child_process';
+//        [--viewers 1000] [--stalled 10] [--seconds 30] [--runs 3] [--floor 1]
+import { spawn, execFileSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, rmSync, existsSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, dirname } from 'node:path';
@@ -32,6 +35,7 @@ const viewers = Number(args.viewers ?? 1000);
 const stalled = Number(args.stalled ?? 0);
 const seconds = Number(args.seconds ?? 30);
 const runs = Number(args.runs ?? 3);
+const floor = (args.floor ?? '1') !== '0';
 const ticks = 100;  // USER_HZ on Linux
 
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
@@ -80,7 +84,7 @@ async function api(port, method, path, body, token, type = 'application/json') {
 }
 
 function viewer(port, id, { stall = false } = {}) {
-  const v = { frames: 0, missed: 0, skipped: 0, last: -1, open: false, done: false, ws: null };
+  const v = { frames: 0, bytes: 0, missed: 0, skipped: 0, last: -1, open: false, done: false, ws: null };
   v.ws = new WebSocket(`ws://127.0.0.1:${port}/api/bouts/${id}/live`, { perMessageDeflate: false });
   v.ws.on('open', () => { v.open = true; if (stall) v.ws._socket.pause(); });
   v.ws.on('message', (data, binary) => {
@@ -95,6 +99,7 @@ function viewer(port, id, { stall = false } = {}) {
     if (kind === 2 && v.last >= 0 && frame !== v.last + 1) v.missed += frame - v.last - 1;
     v.last = frame;
     v.frames++;
+    v.bytes += data.length;
   });
   v.ws.on('error', () => {});
   return v;
@@ -126,8 +131,16 @@ async function run(port, token, left, right, n) {
     framesPerSecond: framesInWindow / wall,
     microsPerFramePerViewer: (cpu / (framesInWindow * n)) * 1e6,
     missed: all.reduce((a, v) => a + v.missed, 0), skipped: all.reduce((a, v) => a + v.skipped, 0),
-    rss: [r0, rssPeak, r1],
+    rss: [r0, rssPeak, r1], window,
+    meanFrameBytes: all[0].frames ? all[0].bytes / all[0].frames : 0,
   };
+}
+
+function floorShare(bin, n, bytes, window) {
+  const out = JSON.parse(execFileSync(bin, [String(n), String(Math.round(bytes)), String(window)],
+    { encoding: 'utf8' }));
+  return { cpuShare: (out.user + out.system) / out.seconds, userShare: out.user / out.seconds,
+    systemShare: out.system / out.seconds };
 }
 
 let serverPid = 0;
@@ -141,7 +154,13 @@ try {
     const m = await api(port, 'POST', `/api/models`, readFileSync(join(root, 'models', `${name}.xml`)), token, 'application/xml');
     ids.push(m.id);
   }
+  let floorBin = null;
+  if (floor) {
+    floorBin = join(dir, 'send_floor');
+    execFileSync('cc', ['-O2', '-o', floorBin, join(here, 'send_floor.c')]);
+  }
   const results = { 1: [], [viewers]: [] };
+  const floors = [];
   for (let r = 0; r < runs; r++) {
     for (const n of [1, viewers]) {
       const x = await run(port, token, ids[0], ids[1], n);
@@ -150,6 +169,13 @@ try {
         `(user ${(100 * x.userShare).toFixed(1)}%, system ${(100 * x.systemShare).toFixed(1)}%), ` +
         `${x.framesPerSecond.toFixed(1)} frames/s, ${x.microsPerFramePerViewer.toFixed(2)} us/frame/viewer, ` +
         `missed ${x.missed}, skipped ${x.skipped}, rss ${x.rss.map((m) => m.toFixed(1)).join('/')} MiB`);
+      if (floorBin && n === viewers) {
+        const f = floorShare(floorBin, n, x.meanFrameBytes, x.window);
+        floors.push(f);
+        console.error(`run ${r + 1} floor: bare send() of ${Math.round(x.meanFrameBytes)} B to ${n} ` +
+          `connections: ${(100 * f.cpuShare).toFixed(1)}% of a core (user ${(100 * f.userShare).toFixed(1)}%, ` +
+          `system ${(100 * f.systemShare).toFixed(1)}%)`);
+      }
     }
   }
   const summary = (xs) => ({
@@ -163,8 +189,19 @@ try {
     rss_mib_start_peak_end: xs[xs.length - 1].rss.map((m) => +m.toFixed(1)),
   });
   const base = summary(results[1]), many = summary(results[viewers]);
-  console.log(JSON.stringify({ seconds, stalled, runs, baseline_1_viewer: base, [`viewers_${viewers}`]: many,
-    cpu_ratio: +(many.cpu_percent_of_one_core / base.cpu_percent_of_one_core).toFixed(1) }, null, 2));
+  const report = { seconds, stalled, runs, baseline_1_viewer: base, [`viewers_${viewers}`]: many,
+    cpu_ratio: +(many.cpu_percent_of_one_core / base.cpu_percent_of_one_core).toFixed(1) };
+  if (floors.length) {
+    const f = +(100 * median(floors.map((x) => x.cpuShare))).toFixed(1);
+    report.send_floor = {
+      cpu_percent_of_one_core: f,
+      user_percent: +(100 * median(floors.map((x) => x.userShare))).toFixed(1),
+      system_percent: +(100 * median(floors.map((x) => x.systemShare))).toFixed(1),
+    };
+    report.server_over_floor_percent = +(many.cpu_percent_of_one_core - f).toFixed(1);
+    report.server_to_floor_ratio = +(many.cpu_percent_of_one_core / f).toFixed(2);
+  }
+  console.log(JSON.stringify(report, null, 2));
 } finally {
   proc.kill('SIGTERM');
   await sleep(500);

@@ -59,6 +59,18 @@ TEST_F(ApiTest, HealthAndJsonErrorsForUnknownRoutesAndMethods) {
   connection c(port);
   expect_error(c.request("DELETE", "/api/models"), 405, "method_not_allowed");
   expect_error(http_get(port, "/api/models/abc"), 404, "not_found");
+  // HEAD wherever GET is: GET's status and Content-Length, no body, and the
+  // connection goes on (no stray body bytes in it).
+  for (const char* target : {"/healthz", "/api/ladder", "/api/models/abc"}) {
+    SCOPED_TRACE(target);
+    const auto get = c.request("GET", target);
+    const auto head = c.request("HEAD", target);
+    EXPECT_EQ(head.status, get.status);
+    EXPECT_EQ(head.body, "");
+    EXPECT_EQ(head.header("content-length"), std::to_string(get.body.size()));
+    EXPECT_EQ(head.header("content-type"), get.header("content-type"));
+  }
+  EXPECT_EQ(c.request("GET", "/healthz").json()["status"], "ok");
   expect_error(http_get(port, "/api/ladder?limit=0"), 400, "bad_parameter");
   EXPECT_EQ(http_get(port, "/api/ladder?limit=0").json()["error"]["where"], "limit");
 }
@@ -389,6 +401,12 @@ TEST_F(ApiTest, TheWebRootServesThePageAndNothingElseOfTheFolder) {
     expect_error(http_get(port, hidden), 404, "not_found");
   }
   expect_error(http_get(port, "/js/../package.json"), 400, "bad_request");
+  connection keep(port);
+  const auto head = keep.request("HEAD", "/css/app.css");
+  EXPECT_EQ(head.status, 200u);
+  EXPECT_EQ(head.body, "");
+  EXPECT_EQ(head.header("content-length"), "6");
+  EXPECT_EQ(keep.request("GET", "/css/app.css").body, "body{}");
 }
 
 }  // namespace

@@ -39,6 +39,7 @@ http_result connection::request(const std::string& method, const std::string& ta
   beast::flat_buffer buffer;
   http::response_parser<http::string_body> parser;
   parser.body_limit(64 << 20);
+  parser.skip(req.method() == http::verb::head);  // a HEAD answer's Content-Length has no body
   http::read(stream_, buffer, parser);
   const auto& res = parser.get();
   http_result out;

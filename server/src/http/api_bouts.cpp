@@ -84,7 +84,7 @@ void api::create_bout(const request& req, const route_match&, responder respond)
                                   std::to_string(s_.settings.max_queued_challenges) +
                                   " bouts waiting; try again when they finish");
     res.set(beast_http::field::retry_after, "10");
-    return respond(make_reply(std::move(res)));
+    return respond(make_reply(req, std::move(res)));
   }
   const auto id = s_.store.enqueue_bout(spec, storage::priority_challenge);
   s_.pool.wake();
@@ -92,7 +92,7 @@ void api::create_bout(const request& req, const route_match&, responder respond)
   auto res = json_response(req, status::accepted,
                            nlohmann::json{{"id", id}, {"status", "queued"}, {"url", url}}.dump());
   res.set(beast_http::field::location, url);
-  respond(make_reply(std::move(res)));
+  respond(make_reply(req, std::move(res)));
 }
 
 void api::get_bout(const request& req, const route_match& m, responder respond) const {
@@ -134,8 +134,9 @@ void api::get_replay(const request& req, const route_match& m, responder respond
   // the reply needs by value.
   const unsigned version = req.version();
   const bool keep_alive = req.keep_alive();
-  s_.replays.fetch(*id, [version, keep_alive, id = *id, respond](bouts::replay_outcome out) {
-    request shape{beast_http::verb::get, "/", version};
+  const auto method = req.method();
+  s_.replays.fetch(*id, [version, keep_alive, method, id = *id, respond](bouts::replay_outcome out) {
+    request shape{method, "/", version};
     shape.keep_alive(keep_alive);
     if (out.failure) {
       using f = bouts::replay_failure;
@@ -161,7 +162,7 @@ void api::get_replay(const request& req, const route_match& m, responder respond
     res.keep_alive(keep_alive);
     res.body() = *out.bytes;
     res.prepare_payload();
-    respond(make_reply(std::move(res)));
+    respond(make_reply(shape, std::move(res)));
   });
 }
 

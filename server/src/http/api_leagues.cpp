@@ -232,7 +232,7 @@ void api::create_league(const request& req, const route_match&, responder respon
   }
   auto res = json_response(req, status::created, league_json(*created).dump());
   res.set(beast_http::field::location, "/api/leagues/" + std::to_string(created->id));
-  respond(make_reply(std::move(res)));
+  respond(make_reply(req, std::move(res)));
 }
 
 void api::list_leagues(const request& req, const route_match& m, responder respond) const {

@@ -66,7 +66,7 @@ void api::live_bout(const request& req, const route_match&, responder respond) c
   auto res = error_response(req, status::upgrade_required, "upgrade_required",
                             "this is a WebSocket endpoint: connect with Upgrade: websocket");
   res.set(beast_http::field::upgrade, "websocket");
-  respond(make_reply(std::move(res)));
+  respond(make_reply(req, std::move(res)));
 }
 
 void api::tv(const request& req, const route_match& m, responder respond) const {

@@ -74,14 +74,14 @@ void api::upload_model(const request& req, const route_match& m, responder respo
                                   std::to_string(wait) + " s",
                               {{"retry_after", wait}});
     res.set(beast_http::field::retry_after, std::to_string(wait));
-    return respond(make_reply(std::move(res)));
+    return respond(make_reply(req, std::move(res)));
   }
   const auto& model = std::get<storage::model_record>(outcome);
   s_.ladder.invalidate();
   s_.pool.wake();
   auto res = json_response(req, status::created, model_json(model, std::nullopt).dump());
   res.set(beast_http::field::location, "/api/models/" + std::to_string(model.id));
-  respond(make_reply(std::move(res)));
+  respond(make_reply(req, std::move(res)));
 }
 
 void api::list_models(const request& req, const route_match& m, responder respond) const {
@@ -144,7 +144,7 @@ void api::get_model_xml(const request& req, const route_match& m, responder resp
   res.keep_alive(req.keep_alive());
   res.body() = *xml;
   res.prepare_payload();
-  respond(make_reply(std::move(res)));
+  respond(make_reply(req, std::move(res)));
 }
 
 void api::retire_model(const request& req, const route_match& m, responder respond) const {

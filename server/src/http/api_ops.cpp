@@ -82,13 +82,6 @@ void api::static_file(const request& req, const route_match&, responder respond)
                                "there is nothing at " + std::string(path)));
   }
   const auto size = body.size();
-  if (req.method() == beast_http::verb::head) {
-    beast_http::response<beast_http::empty_body> res{status::ok, req.version()};
-    res.set(beast_http::field::content_type, mime_type(file));
-    res.content_length(size);
-    res.keep_alive(req.keep_alive());
-    return respond(make_reply(std::move(res)));
-  }
   beast_http::response<beast_http::file_body> res{std::piecewise_construct,
                                                   std::make_tuple(std::move(body)),
                                                   std::make_tuple(status::ok, req.version())};
@@ -96,7 +89,7 @@ void api::static_file(const request& req, const route_match&, responder respond)
   res.set(beast_http::field::cache_control, "no-cache");
   res.content_length(size);
   res.keep_alive(req.keep_alive());
-  respond(make_reply(std::move(res)));
+  respond(make_reply(req, std::move(res)));
 }
 
 }  // namespace soda::server::http

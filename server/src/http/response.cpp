@@ -32,7 +32,7 @@ string_response error_response(const request& req, beast_http::status status, st
 }
 
 reply json_reply(const request& req, beast_http::status status, std::string serialized) {
-  return make_reply(json_response(req, status, std::move(serialized)));
+  return make_reply(req, json_response(req, status, std::move(serialized)));
 }
 
 reply json_reply(const request& req, beast_http::status status, const nlohmann::json& body) {
@@ -41,12 +41,12 @@ reply json_reply(const request& req, beast_http::status status, const nlohmann::
 
 reply text_reply(const request& req, beast_http::status status, std::string body,
                  std::string_view content_type) {
-  return make_reply(base(req.version(), req.keep_alive(), status, content_type, std::move(body)));
+  return make_reply(req, base(req.version(), req.keep_alive(), status, content_type, std::move(body)));
 }
 
 reply error_reply(const request& req, beast_http::status status, std::string_view code,
                   std::string message, nlohmann::json extra) {
-  return make_reply(error_response(req, status, code, std::move(message), std::move(extra)));
+  return make_reply(req, error_response(req, status, code, std::move(message), std::move(extra)));
 }
 
 reply unauthorized_reply(const request& req) {
@@ -60,7 +60,7 @@ reply unauthorized_reply(const request& req) {
   auto res = base(req.version(), req.keep_alive(), beast_http::status::unauthorized,
                   "application/json", body.dump());
   res.set(beast_http::field::www_authenticate, "Bearer");
-  return make_reply(std::move(res));
+  return make_reply(req, std::move(res));
 }
 
 reply error_reply(unsigned version, beast_http::status status, std::string_view code,

@@ -20,10 +20,20 @@ struct reply {
   beast_http::message_generator message;
 };
 
+// Without a request: only for answers to what is not a valid request.
 template <class Body>
 reply make_reply(beast_http::response<Body>&& res) {
   const unsigned status = res.result_int();
   return {status, beast_http::message_generator(std::move(res))};
+}
+
+// The answer to `req`. To HEAD (which every GET route answers) it is the same
+// header, Content-Length included, with no body.
+template <class Body>
+reply make_reply(const request& req, beast_http::response<Body>&& res) {
+  if (req.method() != beast_http::verb::head) return make_reply(std::move(res));
+  if (!res.has_content_length() && !res.chunked()) res.prepare_payload();
+  return make_reply(beast_http::response<beast_http::empty_body>(std::move(res.base())));
 }
 
 using string_response = beast_http::response<beast_http::string_body>;

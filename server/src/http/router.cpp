@@ -48,9 +48,14 @@ route_match router::find(beast_http::verb method, std::string_view target) const
   const auto q = target.find('?');
   if (q != std::string_view::npos) m.query = target.substr(q + 1);
   const auto path = segments(target.substr(0, q));
+  // Every GET route answers HEAD too (make_reply leaves the body out).
+  const auto answers = [method](beast_http::verb route_method) {
+    return route_method == method ||
+           (method == beast_http::verb::head && route_method == beast_http::verb::get);
+  };
   for (std::size_t i = 0; i < routes_.size(); ++i) {
     const auto& r = routes_[i];
-    if (r.method == method) {
+    if (answers(r.method)) {
       std::vector<std::string> params;
       if (matches(r.pattern, path, &params)) {
         m.found = &r;
@@ -62,6 +67,7 @@ route_match router::find(beast_http::verb method, std::string_view target) const
     } else if (matches(r.pattern, path, nullptr)) {
       if (!m.allow.empty()) m.allow += ", ";
       m.allow += beast_http::to_string(r.method);
+      if (r.method == beast_http::verb::get) m.allow += ", HEAD";
     }
   }
   return m;

@@ -48,8 +48,8 @@ namespace {
 // What the page loads: its shell and icon, css/ and js/. The web root also
 // holds the client's tests, benchmarks and node_modules, which stay private.
 bool is_page_file(std::string_view path) {
-  return path == "/" || path == "/index.html" || path == "/favicon.svg" ||
-         path.starts_with("/css/") || path.starts_with("/js/");
+  return path == "/index.html" || path == "/favicon.svg" || path.starts_with("/css/") ||
+         path.starts_with("/js/");
 }
 
 }  // namespace
@@ -77,7 +77,8 @@ void api::static_file(const request& req, const route_match&, responder respond)
   beast_http::file_body::value_type body;
   boost::beast::error_code bec;
   body.open(file.c_str(), boost::beast::file_mode::scan, bec);
-  if (bec || std::filesystem::is_directory(file)) {
+  std::error_code ec;
+  if (bec || std::filesystem::is_directory(file, ec)) {
     return respond(error_reply(req, status::not_found, "not_found",
                                "there is nothing at " + std::string(path)));
   }

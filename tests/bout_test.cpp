@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "soda/bout.hpp"
+#include "soda/vector_kernels.hpp"
 #include "test_support.hpp"
 
 namespace soda {
@@ -79,8 +80,22 @@ struct pinned {
   ruleset rules = ruleset::classic;
 };
 
-TEST(Bout, PinnedTrajectoryHashes) {
+// Puts the default back however the test ends.
+struct kernels_for_this_test {
+  explicit kernels_for_this_test(vector_kernels k) { use_vector_kernels(k); }
+  ~kernels_for_this_test() { use_vector_kernels(vector_kernels::widest); }
+};
+
+class PinnedBouts : public testing::TestWithParam<vector_kernels> {};
+
+// The same hashes from every kernel path, so a machine with AVX-512F also
+// checks the SSE2 code that CPUs without it run.
+TEST_P(PinnedBouts, GiveTheirPinnedTrajectoryHashes) {
   SODA_REQUIRE_SHARED_MODELS();
+  const kernels_for_this_test kernels(GetParam());
+  if (GetParam() == vector_kernels::baseline) {
+    EXPECT_NE(vector_kernels_in_use(), "avx512f");
+  }
   const pinned table[] = {
       {"daintywalker", "carefulslug", direction::as_saved, direction::as_saved, 0x8b2081da73cb8f2d, 277},
       {"climber", "monster_truck", direction::as_saved, direction::as_saved, 0xeba1b699033e2dc2, -87},
@@ -98,11 +113,17 @@ TEST(Bout, PinnedTrajectoryHashes) {
     s.left = p.left_dir;
     s.right = p.right_dir;
     const bout_result r = run_bout(test::shared_model(p.left), test::shared_model(p.right), s);
-    EXPECT_EQ(r.trajectory_hash, p.hash) << p.left << " vs " << p.right << ": 0x" << std::hex
-                                         << r.trajectory_hash << std::dec << ", score " << r.score;
+    EXPECT_EQ(r.trajectory_hash, p.hash) << p.left << " vs " << p.right << " (" << vector_kernels_in_use()
+                                         << "): 0x" << std::hex << r.trajectory_hash << std::dec << ", score "
+                                         << r.score;
     EXPECT_EQ(r.score, p.score) << p.left << " vs " << p.right;
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Kernels, PinnedBouts, testing::Values(vector_kernels::widest, vector_kernels::baseline),
+                         [](const testing::TestParamInfo<vector_kernels>& kernels) {
+                           return kernels.param == vector_kernels::widest ? "Widest" : "Baseline";
+                         });
 
 }  // namespace
 }  // namespace soda

@@ -1,5 +1,6 @@
 // The sodasumo command line, run in-process: outputs, JSON fields, exit codes
 // and one-sentence errors.
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -11,6 +12,7 @@
 #include <pugixml.hpp>
 
 #include "cli.hpp"
+#include "soda/vector_kernels.hpp"
 #include "test_support.hpp"
 
 namespace soda {
@@ -53,6 +55,32 @@ TEST(Cli, BoutIsTheSameEveryTime) {
   ASSERT_EQ(a.code, 0) << a.err;
   EXPECT_EQ(a.out, b.out);
   EXPECT_EQ(nlohmann::json::parse(a.out)["ruleset"], "arena");
+}
+
+// setenv for one test; the kernels the CLI chose are put back too.
+struct kernels_variable {
+  explicit kernels_variable(const char* value) { ::setenv("SODASUMO_VECTOR_KERNELS", value, 1); }
+  ~kernels_variable() {
+    ::unsetenv("SODASUMO_VECTOR_KERNELS");
+    use_vector_kernels(vector_kernels::widest);
+  }
+};
+
+TEST(Cli, BaselineKernelsGiveTheSameBoutAndABadValueIsAUsageError) {
+  const std::vector<std::string> args{"bout", first_project_model(), second_project_model(), "--json"};
+  const auto widest = sodasumo(args);
+  ASSERT_EQ(widest.code, 0) << widest.err;
+  {
+    const kernels_variable baseline("baseline");
+    const auto r = sodasumo(args);
+    EXPECT_NE(vector_kernels_in_use(), "avx512f");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(r.out, widest.out);
+  }
+  const kernels_variable bad("fastest");
+  const auto r = sodasumo(args);
+  EXPECT_EQ(r.code, cli::usage);
+  EXPECT_EQ(r.err, "sodasumo: SODASUMO_VECTOR_KERNELS must be 'widest' or 'baseline', not 'fastest'.\n");
 }
 
 TEST(Cli, BoutWithoutJsonPrintsOneLine) {

@@ -1,13 +1,23 @@
 #include "cli.hpp"
 
+#include <cstdlib>
 #include <ostream>
 
 #include "commands.hpp"
 #include "files.hpp"
+#include "soda/vector_kernels.hpp"
 
 namespace soda::cli {
 
 int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
+  if (const char* word = std::getenv("SODASUMO_VECTOR_KERNELS")) {
+    const auto kernels = parse_vector_kernels(word);
+    if (!kernels) {
+      err << "sodasumo: SODASUMO_VECTOR_KERNELS must be 'widest' or 'baseline', not '" << word << "'.\n";
+      return usage;
+    }
+    use_vector_kernels(*kernels);
+  }
   CLI::App app{"SodaSumo: sumo wrestling for SodaConstructor creatures", "sodasumo"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "sodasumo 0.1.0");

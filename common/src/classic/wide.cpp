@@ -1,9 +1,16 @@
-// wide::available (wide.hpp), asked of the CPU once.
+// wide::available (wide.hpp), asked of the CPU once, and the process-wide cap
+// of vector_kernels.hpp.
 #include "wide.hpp"
 
-namespace soda::classic::wide {
+#include <atomic>
 
-bool available() {
+#include "soda/vector_kernels.hpp"
+
+namespace soda {
+
+namespace {
+
+bool cpu_has_avx512f() {
 #if defined(__x86_64__) && defined(__GNUC__)
   static const bool avx512f = __builtin_cpu_supports("avx512f");
   return avx512f;
@@ -12,4 +19,34 @@ bool available() {
 #endif
 }
 
-}  // namespace soda::classic::wide
+// Relaxed: the choice never changes a result, so no ordering is needed.
+std::atomic<bool> widest_allowed{true};
+
+}  // namespace
+
+namespace classic::wide {
+
+bool available() { return widest_allowed.load(std::memory_order_relaxed) && cpu_has_avx512f(); }
+
+}  // namespace classic::wide
+
+void use_vector_kernels(vector_kernels k) {
+  widest_allowed.store(k == vector_kernels::widest, std::memory_order_relaxed);
+}
+
+std::string_view vector_kernels_in_use() {
+  if (classic::wide::available()) return "avx512f";
+#ifdef __SSE2__
+  return "sse2";
+#else
+  return "scalar";
+#endif
+}
+
+std::optional<vector_kernels> parse_vector_kernels(std::string_view word) {
+  if (word == "widest") return vector_kernels::widest;
+  if (word == "baseline") return vector_kernels::baseline;
+  return std::nullopt;
+}
+
+}  // namespace soda

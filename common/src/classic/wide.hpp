@@ -6,7 +6,8 @@
 
 namespace soda::classic::wide {
 
-// True on x86-64 (GCC or Clang) when the CPU and OS support AVX-512F.
+// True on x86-64 (GCC or Clang) when the CPU and OS support AVX-512F and
+// use_vector_kernels (soda/vector_kernels.hpp) has not capped the engine.
 bool available();
 
 }  // namespace soda::classic::wide

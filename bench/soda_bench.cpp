@@ -11,6 +11,8 @@
 // Real models come from SODA_SHARED_MODELS (environment, else the compile-time
 // default); the project's own models from SODA_PROJECT_MODELS likewise. Both
 // are enumerated at run time; whatever is absent is skipped with a note.
+// SODASUMO_VECTOR_KERNELS=baseline times the SSE2 path that CPUs without
+// AVX-512F take (docs/cli.md); the kernels used are in the report's context.
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
@@ -29,6 +31,7 @@
 #include "soda/bout.hpp"
 #include "soda/classic/simulation.hpp"
 #include "soda/model_xml.hpp"
+#include "soda/vector_kernels.hpp"
 
 namespace {
 
@@ -236,6 +239,15 @@ void register_project(const fs::path& dir) {
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  if (const char* word = std::getenv("SODASUMO_VECTOR_KERNELS")) {
+    const auto kernels = soda::parse_vector_kernels(word);
+    if (!kernels) {
+      std::fprintf(stderr, "soda_bench: SODASUMO_VECTOR_KERNELS must be 'widest' or 'baseline', not '%s'.\n", word);
+      return 2;
+    }
+    soda::use_vector_kernels(*kernels);
+  }
+  benchmark::AddCustomContext("vector_kernels", std::string(soda::vector_kernels_in_use()));
   const fs::path shared = dir_from_env("SODA_SHARED_MODELS", SODA_SHARED_MODELS);
   const fs::path project = dir_from_env("SODA_PROJECT_MODELS", SODA_PROJECT_MODELS);
   benchmark::AddCustomContext("shared_models", shared.string());

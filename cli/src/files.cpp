@@ -16,23 +16,24 @@ namespace {
   throw cli_error(io_error, "cannot " + what + " '" + path + "': " + std::strerror(errno) + ".");
 }
 
-}  // namespace
-
-std::vector<std::uint8_t> read_bytes(const std::string& path) {
+// Straight into the buffer that is returned, with no second copy of the file.
+template <class Buffer>
+Buffer read_whole(const std::string& path) {
   std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) io_failure("read", path);
   const std::streamoff size = in.tellg();
   if (size < 0) io_failure("read", path);
-  std::vector<std::uint8_t> data(static_cast<std::size_t>(size));
+  Buffer data(static_cast<std::size_t>(size), {});
   in.seekg(0);
   if (!in.read(reinterpret_cast<char*>(data.data()), size)) io_failure("read", path);
   return data;
 }
 
-std::string read_text(const std::string& path) {
-  const auto bytes = read_bytes(path);
-  return {bytes.begin(), bytes.end()};
-}
+}  // namespace
+
+std::vector<std::uint8_t> read_bytes(const std::string& path) { return read_whole<std::vector<std::uint8_t>>(path); }
+
+std::string read_text(const std::string& path) { return read_whole<std::string>(path); }
 
 void write_bytes(const std::string& path, const void* data, std::size_t size) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);

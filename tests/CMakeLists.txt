@@ -7,6 +7,7 @@ add_executable(soda_tests
   model_xml_test.cpp
   model_hash_test.cpp
   classic_rules_test.cpp
+  link_forces_test.cpp
   broad_phase_test.cpp
   bout_test.cpp
   arena_test.cpp

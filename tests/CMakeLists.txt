@@ -41,6 +41,7 @@ if(SODA_BUILD_SERVER)
     server/store_test.cpp
     server/api_test.cpp
     server/crash_test.cpp
+    server/server_flags_test.cpp
     server/openapi_test.cpp
     server/cli_e2e_test.cpp
     server/league_schedule_test.cpp

@@ -9,6 +9,7 @@
 
 #include "soda/model_hash.hpp"
 #include "soda/model_xml.hpp"
+#include "soda/vector_kernels.hpp"
 #include "tokens.hpp"
 
 namespace soda::server {
@@ -126,13 +127,15 @@ int app::run(bool handle_signals) {
       stop();
     });
   }
+  // Before any bout starts; parse_config allows only the two words.
+  use_vector_kernels(parse_vector_kernels(config_.vector_kernels).value_or(vector_kernels::widest));
   pool_.start();
   leagues_.start();
   listener_->run();
-  spdlog::info("sodasumo-server listening on {}:{} ({} workers, {} IO threads, {} ladder)",
+  spdlog::info("sodasumo-server listening on {}:{} ({} workers, {} IO threads, {} ladder, {} kernels)",
                listener_->local_endpoint().address().to_string(), port_,
                config_.resolved_workers(), config_.resolved_io_threads(),
-               config_.ladder_settings.ruleset);
+               config_.ladder_settings.ruleset, vector_kernels_in_use());
   std::vector<std::thread> threads;
   const int n = config_.resolved_io_threads();
   for (int i = 1; i < n; ++i) threads.emplace_back([this] { ioc_.run(); });

@@ -102,10 +102,16 @@ std::optional<config> parse_config(int argc, const char* const* argv, int& exit_
       ->envname("SODASUMO_REQUEST_TIMEOUT")
       ->check(CLI::Range(1, 3600))
       ->capture_default_str();
+  app.add_option("--vector-kernels", c.vector_kernels,
+                 "widest: AVX-512F where the CPU has it; baseline: SSE2 only (same results)")
+      ->envname("SODASUMO_VECTOR_KERNELS")
+      ->check(CLI::IsMember({"widest", "baseline"}))
+      ->capture_default_str();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    exit_code = app.exit(e, std::cout, std::cerr);
+    // CLI11's own codes (105 for a bad value, ...) become the one usage code.
+    exit_code = app.exit(e, std::cout, std::cerr) == 0 ? 0 : 2;
     return std::nullopt;
   }
   if (!port_file.empty()) c.port_file = port_file;

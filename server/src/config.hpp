@@ -23,6 +23,7 @@ struct config {
   std::string seed_models;  // a folder of .xml files uploaded on start by the "house" account
   bool ladder = true;       // run matchmaking
   std::optional<std::string> port_file;  // write the bound port here once listening
+  std::string vector_kernels = "widest";  // or "baseline" (soda/vector_kernels.hpp)
 
   storage::ladder_settings ladder_settings;
   storage::upload_quota upload_quota;

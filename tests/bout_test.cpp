@@ -7,7 +7,6 @@
 #include <gtest/gtest.h>
 
 #include "soda/bout.hpp"
-#include "soda/vector_kernels.hpp"
 #include "test_support.hpp"
 
 namespace soda {
@@ -80,19 +79,13 @@ struct pinned {
   ruleset rules = ruleset::classic;
 };
 
-// Puts the default back however the test ends.
-struct kernels_for_this_test {
-  explicit kernels_for_this_test(vector_kernels k) { use_vector_kernels(k); }
-  ~kernels_for_this_test() { use_vector_kernels(vector_kernels::widest); }
-};
-
 class PinnedBouts : public testing::TestWithParam<vector_kernels> {};
 
 // The same hashes from every kernel path, so a machine with AVX-512F also
 // checks the SSE2 code that CPUs without it run.
 TEST_P(PinnedBouts, GiveTheirPinnedTrajectoryHashes) {
   SODA_REQUIRE_SHARED_MODELS();
-  const kernels_for_this_test kernels(GetParam());
+  const test::scoped_vector_kernels kernels(GetParam());
   if (GetParam() == vector_kernels::baseline) {
     EXPECT_NE(vector_kernels_in_use(), "avx512f");
   }

@@ -12,7 +12,6 @@
 #include <pugixml.hpp>
 
 #include "cli.hpp"
-#include "soda/vector_kernels.hpp"
 #include "test_support.hpp"
 
 namespace soda {
@@ -60,10 +59,8 @@ TEST(Cli, BoutIsTheSameEveryTime) {
 // setenv for one test; the kernels the CLI chose are put back too.
 struct kernels_variable {
   explicit kernels_variable(const char* value) { ::setenv("SODASUMO_VECTOR_KERNELS", value, 1); }
-  ~kernels_variable() {
-    ::unsetenv("SODASUMO_VECTOR_KERNELS");
-    use_vector_kernels(vector_kernels::widest);
-  }
+  ~kernels_variable() { ::unsetenv("SODASUMO_VECTOR_KERNELS"); }
+  test::scoped_vector_kernels restore{vector_kernels::widest};
 };
 
 TEST(Cli, BaselineKernelsGiveTheSameBoutAndABadValueIsAUsageError) {

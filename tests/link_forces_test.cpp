@@ -13,7 +13,7 @@
 #include "soda/classic/link_forces.hpp"
 #include "soda/classic/muscle_length.hpp"
 #include "soda/classic/spring_force.hpp"
-#include "soda/vector_kernels.hpp"
+#include "test_support.hpp"
 
 namespace soda::classic {
 namespace {
@@ -89,13 +89,10 @@ struct shape {
   std::size_t masses, springs, muscles;
 };
 
-class LinkForces : public testing::TestWithParam<vector_kernels> {
- protected:
-  void TearDown() override { use_vector_kernels(vector_kernels::widest); }
-};
+class LinkForces : public testing::TestWithParam<vector_kernels> {};
 
 TEST_P(LinkForces, SumLikeThe2008LoopBitForBit) {
-  use_vector_kernels(GetParam());
+  const test::scoped_vector_kernels kernels(GetParam());
   const shape shapes[] = {{2, 1, 0}, {3, 2, 1}, {13, 17, 9}, {37, 101, 29}, {88, 200, 48}, {5, 0, 7}};
   std::uint32_t seed = 1;
   for (const shape& sh : shapes)

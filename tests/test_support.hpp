@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "soda/model.hpp"
+#include "soda/vector_kernels.hpp"
 
 namespace soda::test {
 
@@ -31,6 +32,15 @@ struct cli_result {
   std::string out, err;
 };
 cli_result sodasumo(std::vector<std::string> args);
+
+// Runs the engine with kernel set `k` until the end of the scope, then puts
+// the default back, however the test ends.
+struct scoped_vector_kernels {
+  explicit scoped_vector_kernels(vector_kernels k) { use_vector_kernels(k); }
+  ~scoped_vector_kernels() { use_vector_kernels(vector_kernels::widest); }
+  scoped_vector_kernels(const scoped_vector_kernels&) = delete;
+  scoped_vector_kernels& operator=(const scoped_vector_kernels&) = delete;
+};
 
 // The 14 real models, by name, sorted.
 std::vector<std::string> shared_model_names();

@@ -127,8 +127,7 @@ int app::run(bool handle_signals) {
       stop();
     });
   }
-  // Before any bout starts; parse_config allows only the two words.
-  use_vector_kernels(parse_vector_kernels(config_.vector_kernels).value_or(vector_kernels::widest));
+  use_vector_kernels(config_.vector_kernels);  // before any bout starts
   pool_.start();
   leagues_.start();
   listener_->run();

@@ -102,10 +102,15 @@ std::optional<config> parse_config(int argc, const char* const* argv, int& exit_
       ->envname("SODASUMO_REQUEST_TIMEOUT")
       ->check(CLI::Range(1, 3600))
       ->capture_default_str();
-  app.add_option("--vector-kernels", c.vector_kernels,
+  std::string kernels = "widest";
+  app.add_option("--vector-kernels", kernels,
                  "widest: AVX-512F where the CPU has it; baseline: SSE2 only (same results)")
       ->envname("SODASUMO_VECTOR_KERNELS")
-      ->check(CLI::IsMember({"widest", "baseline"}))
+      ->check(CLI::Validator(
+          [](std::string& word) {
+            return parse_vector_kernels(word) ? std::string() : "'" + word + "' is not widest or baseline";
+          },
+          "widest|baseline"))
       ->capture_default_str();
   try {
     app.parse(argc, argv);
@@ -115,6 +120,7 @@ std::optional<config> parse_config(int argc, const char* const* argv, int& exit_
     return std::nullopt;
   }
   if (!port_file.empty()) c.port_file = port_file;
+  c.vector_kernels = *parse_vector_kernels(kernels);
   c.upload_quota.window = std::chrono::minutes(quota_minutes);
   c.request_timeout = std::chrono::seconds(request_timeout);
   exit_code = 0;

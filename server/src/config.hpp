@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "soda/vector_kernels.hpp"
 #include "storage/store.hpp"
 
 namespace soda::server {
@@ -23,7 +24,7 @@ struct config {
   std::string seed_models;  // a folder of .xml files uploaded on start by the "house" account
   bool ladder = true;       // run matchmaking
   std::optional<std::string> port_file;  // write the bound port here once listening
-  std::string vector_kernels = "widest";  // or "baseline" (soda/vector_kernels.hpp)
+  soda::vector_kernels vector_kernels = soda::vector_kernels::widest;
 
   storage::ladder_settings ladder_settings;
   storage::upload_quota upload_quota;

@@ -23,6 +23,8 @@ void tv_channel::add(std::shared_ptr<viewer> v) {
     if (current_) {
       current_->attach(v, "tv");
     } else if (!choose() && !current_) {
+      // choose() found no bout and did not tell everyone it is idle this
+      // time (it does every third look), so the newcomer still has to hear it.
       v->deliver(control_message(R"({"type":"idle"})"));
     }
   });

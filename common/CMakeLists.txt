@@ -2,6 +2,7 @@
 add_library(soda_common STATIC
   src/model.cpp
   src/model_xml.cpp
+  src/utf8.cpp
   src/model_hash.cpp
   src/ruleset.cpp
   src/bout.cpp

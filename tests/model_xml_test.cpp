@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "soda/model_xml.hpp"
+#include "soda/utf8.hpp"
 #include "test_support.hpp"
 
 namespace soda {
@@ -172,6 +173,48 @@ TEST(ModelXml, RefusesWithLocatedMessages) {
     const std::string why = refusal(c.xml);
     EXPECT_NE(why.find(c.expected), std::string::npos) << "got: " << why << "\nwanted: " << c.expected;
   }
+}
+
+// Text is UTF-8: raw bytes that are not are refused before parsing, with the
+// line; character references that spell what UTF-8 cannot (surrogates,
+// beyond U+10FFFF) are refused where they are read. Every message is itself
+// well-formed, quoting bad bytes as \xNN.
+TEST(ModelXml, RefusesTextThatIsNotUtf8) {
+  struct refusal_case {
+    std::string xml;
+    std::string expected;
+  };
+  const refusal_case cases[] = {
+      {edit("<string>tiny</string>", "<string>caf\xe9</string>"),
+       "line 7: the file is not valid UTF-8 text (byte 0xe9 at offset "},
+      {edit("<string>tiny</string>", "<string>\xc0\xaf</string>"), "line 7: the file is not valid UTF-8"},
+      {edit("<string>tiny</string>", "<string>\xed\xa0\x80</string>"), "line 7: the file is not valid UTF-8"},
+      {edit("id=\"Mass#2\"", "id=\"Mass#\xff\""), "line 16: the file is not valid UTF-8"},
+      {edit("<string>tiny</string>", "<string>&#xD800;</string>"), "line 7: the name is not valid UTF-8"},
+      {edit("<string>tiny</string>", "<string>&#x110000;</string>"), "line 7: the name is not valid UTF-8"},
+      {edit("id=\"Mass#2\"", "id=\"Mass#&#xDFFF;\""), "line 16: the object's id is not valid UTF-8"},
+      {edit("<ref refid=\"Mass#2\" />", "<ref refid=\"Mass&#xD800;\" />"), "the refid is not valid UTF-8"},
+  };
+  for (const auto& c : cases) {
+    const std::string why = refusal(c.xml);
+    EXPECT_NE(why.find(c.expected), std::string::npos) << "got: " << soda::escape_utf8(why)
+                                                       << "\nwanted: " << c.expected;
+    EXPECT_TRUE(valid_utf8(why)) << soda::escape_utf8(why);
+  }
+  // Well-formed names in any script load as they are.
+  const auto m = load_model(edit("<string>tiny</string>", "<string>\xe7\x9b\xb8\xe6\x92\xb2 &#x1F600;</string>"));
+  ASSERT_TRUE(m) << m.error().to_string();
+  EXPECT_EQ(m->name, "\xe7\x9b\xb8\xe6\x92\xb2 \xf0\x9f\x98\x80");
+}
+
+// The number in a refusal is quoted cut to 40 bytes, never inside a character.
+TEST(ModelXml, QuotesABadNumberCutAtACharacterBoundary) {
+  std::string text;
+  for (int i = 0; i < 30; ++i) text += "\xe2\x82\xac";  // 30 euro signs, 90 bytes
+  const std::string why = refusal(edit("<double>60.0</double>", "<double>" + text + "</double>"));
+  EXPECT_NE(why.find("x is not a number: '" + text.substr(0, 39) + "'"), std::string::npos)
+      << soda::escape_utf8(why);
+  EXPECT_TRUE(valid_utf8(why)) << soda::escape_utf8(why);
 }
 
 TEST(ModelXml, EnforcesTheLimits) {

@@ -6,7 +6,10 @@
 // are <ref refid="Mass#n"/>) and the "wave". The loader reads that structure,
 // not the 2008 SAX state machine, so it does not share that parser's
 // order-dependence; on every well-formed file the two read the same values.
-// Every refusal names the element (id or line) and what is wrong.
+// Every refusal names the element (id or line) and what is wrong. Text is
+// UTF-8: a file that is not is refused before parsing, and a string the parser
+// made from a character reference (&#xD800;) is checked where it is read, so
+// every name, id and message the loader hands out is well-formed.
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -19,6 +22,7 @@
 #include <pugixml.hpp>
 
 #include "soda/model_xml.hpp"
+#include "soda/utf8.hpp"
 
 namespace soda {
 
@@ -56,8 +60,10 @@ class reader {
     return "line " + std::to_string(1 + (after - line_starts_.begin()));
   }
 
+  // The repair is a last guard: the ids and values quoted in messages are
+  // checked where they are read, so it should never change anything.
   [[noreturn]] void fail(std::string where, std::string message) const {
-    throw failure{{std::move(where), std::move(message)}};
+    throw failure{{repair_utf8(where), repair_utf8(message)}};
   }
   [[noreturn]] void fail(const place& p, std::string message) const { fail(at(p.id, p.node), std::move(message)); }
   [[noreturn]] void fail_at(const pugi::xml_node& n, std::string message) const {
@@ -74,6 +80,19 @@ class reader {
     auto [ptr, ec] = std::from_chars(first, last, n);
     if (ec != std::errc() || ptr != last || n < 1) return std::nullopt;
     return n;
+  }
+
+  // Text the parser produced (an attribute or element value), refused unless
+  // well-formed: character references can spell surrogates and code points
+  // beyond U+10FFFF, which are not UTF-8.
+  std::string checked_text(const char* text, const pugi::xml_node& n, const char* what) const {
+    const std::string_view s = text;
+    if (!valid_utf8(s)) {
+      fail_at(n, std::string(what) + " is not valid UTF-8 (" + describe_invalid_utf8(s) +
+                     "; a character reference to a surrogate or beyond U+10FFFF?): '" +
+                     escape_utf8(truncate_utf8(s, 40)) + "'");
+    }
+    return std::string(s);
   }
 
   static pugi::xml_node field(const pugi::xml_node& object, const char* name) {
@@ -101,7 +120,7 @@ class reader {
     double v = 0;
     auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
     if (s.empty() || ec != std::errc() || ptr != s.data() + s.size())
-      fail(where, std::string(name) + " is not a number: '" + std::string(s.substr(0, 40)) + "'");
+      fail(where, std::string(name) + " is not a number: '" + escape_utf8(truncate_utf8(s, 40)) + "'");
     if (!std::isfinite(v)) fail(where, std::string(name) + " is not finite");
     if (v < lo || v > hi)
       fail(where, std::string(name) + " = " + std::to_string(v) + " is outside the allowed range [" +
@@ -143,16 +162,20 @@ class reader {
     m.height = field(mobj, "height").child("int").text().as_int(0);
     m.gravity_direction = field(mobj, "gravityDirection").child("int").text().as_int(1);
     if (auto f = field(mobj, "autoReverse")) m.auto_reverse = f.child("boolean").text().as_bool(true);
-    if (auto f = field(mobj, "name")) m.name = f.child("string").text().get();
-    if (auto f = field(mobj, "comment")) m.comment = f.child("string").text().get();
+    if (auto f = field(mobj, "name")) m.name = checked_text(f.child("string").text().get(), f, "the name");
+    if (auto f = field(mobj, "comment")) {
+      m.comment = checked_text(f.child("string").text().get(), f, "the comment");
+    }
 
     const pugi::xml_node wave = field(mobj, "wave").child("object");
     if (!wave) fail(at(where, mobj), "missing field 'wave'");
-    const std::string wid = wave.attribute("id").value();
+    const std::string wid = checked_text(wave.attribute("id").value(), wave, "the wave's id");
     m.wave_.amplitude = required(wave, "amplitude", wid, -l.max_abs_amplitude, l.max_abs_amplitude);
     m.wave_.phase = required(wave, "phase", wid, -l.max_abs_phase, l.max_abs_phase);
     m.wave_.speed = required(wave, "speed", wid, -l.max_abs_wave_speed, l.max_abs_wave_speed);
-    if (auto f = field(wave, "direction")) m.wave_.direction = f.child("string").text().get();
+    if (auto f = field(wave, "direction")) {
+      m.wave_.direction = checked_text(f.child("string").text().get(), f, "the wave's direction");
+    }
 
     read_nodes(field(mobj, "nodes"), m);
     read_links(field(mobj, "springs"), m);
@@ -163,7 +186,7 @@ class reader {
     if (!nodes_field) fail("Model", "missing field 'nodes' (the masses)");
     std::set<int> node_ids;
     for (const pugi::xml_node& o : nodes_field.child("list").children("object")) {
-      const std::string id = o.attribute("id").value();
+      const std::string id = checked_text(o.attribute("id").value(), o, "the object's id");
       const place where{id, o};
       const double c = limits_.max_abs_coordinate, v = limits_.max_abs_velocity;
       if (auto n = id_number(id, "Mass")) {
@@ -203,7 +226,7 @@ class reader {
     if (!f) fail(at(id, o), std::string("missing end '") + which + "'");
     const place where{id, f};
     const pugi::xml_node ref = f.child("ref");
-    const std::string target = ref.attribute("refid").value();
+    const std::string target = checked_text(ref.attribute("refid").value(), ref, "the refid");
     if (!ref || target.empty()) fail(where, std::string("end '") + which + "' is not a <ref refid=\"Mass#n\"/>");
     if (id_number(target, "Node"))
       fail(where, std::string("end '") + which + "' refers to " + target +
@@ -220,7 +243,7 @@ class reader {
     if (!springs_field) return;
     std::set<int> spring_ids, muscle_ids;
     for (const pugi::xml_node& o : springs_field.child("list").children("object")) {
-      const std::string id = o.attribute("id").value();
+      const std::string id = checked_text(o.attribute("id").value(), o, "the object's id");
       const place where{id, o};
       const auto s = id_number(id, "Spring");
       const std::optional<int> u = s ? std::nullopt : id_number(id, "Muscle");
@@ -267,6 +290,12 @@ tl::expected<model, load_error> load_model(std::string_view xml, const model_lim
   if (looks_like_html(xml))
     return tl::unexpected(load_error{"line 1", "this is an HTML web page, not a SodaConstructor model "
                                                "(a download that returned a page instead of the model?)"});
+  if (const auto bad = first_invalid_utf8(xml); bad != std::string_view::npos) {
+    const auto line = 1 + std::count(xml.begin(), xml.begin() + static_cast<std::ptrdiff_t>(bad), '\n');
+    return tl::unexpected(load_error{"line " + std::to_string(line),
+                                     "the file is not valid UTF-8 text (" + describe_invalid_utf8(xml) +
+                                         "); save it as UTF-8"});
+  }
   pugi::xml_document doc;
   const pugi::xml_parse_result parsed = doc.load_buffer(xml.data(), xml.size(), pugi::parse_default, pugi::encoding_utf8);
   reader r(xml, limits);

@@ -27,6 +27,7 @@ add_library(sodasumo_server_lib STATIC
   src/tokens.cpp
   src/rating/glicko2.cpp
   src/storage/database.cpp
+  src/storage/sql_functions.cpp
   src/storage/store.cpp
   src/storage/store_leagues.cpp
   src/ladder/matchmaker.cpp
@@ -41,6 +42,7 @@ add_library(sodasumo_server_lib STATIC
   src/bouts/replay_cache.cpp
   src/bouts/replay_service.cpp
   src/http/response.cpp
+  src/http/handler_guard.cpp
   src/http/router.cpp
   src/http/request_parsing.cpp
   src/http/api.cpp

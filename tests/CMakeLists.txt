@@ -5,6 +5,7 @@ add_executable(soda_tests
   classic_reference_test.cpp
   league_test.cpp
   model_xml_test.cpp
+  utf8_test.cpp
   model_hash_test.cpp
   classic_rules_test.cpp
   link_forces_test.cpp
@@ -40,6 +41,8 @@ if(SODA_BUILD_SERVER)
     server/rating_test.cpp
     server/store_test.cpp
     server/api_test.cpp
+    server/edges_test.cpp
+    server/hostile_input_test.cpp
     server/crash_test.cpp
     server/server_flags_test.cpp
     server/openapi_test.cpp

@@ -7,6 +7,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "http/handler_guard.hpp"
 #include "soda/model_hash.hpp"
 #include "soda/model_xml.hpp"
 #include "soda/vector_kernels.hpp"
@@ -135,10 +136,24 @@ int app::run(bool handle_signals) {
                listener_->local_endpoint().address().to_string(), port_,
                config_.resolved_workers(), config_.resolved_io_threads(),
                config_.ladder_settings.ruleset, vector_kernels_in_use());
+  // An exception out of a callback outside any request (a timer, a posted
+  // job) would end the thread that ran it, and with it the process: log it,
+  // count it, and rejoin (Asio allows run() again after a handler threw).
+  const auto run_io = [this] {
+    while (true) {
+      try {
+        ioc_.run();
+        return;
+      } catch (...) {
+        http::report_failure(metrics_, failure_source::io, http::failure_kind::internal,
+                             "IO thread callback", http::current_exception_text());
+      }
+    }
+  };
   std::vector<std::thread> threads;
   const int n = config_.resolved_io_threads();
-  for (int i = 1; i < n; ++i) threads.emplace_back([this] { ioc_.run(); });
-  ioc_.run();
+  for (int i = 1; i < n; ++i) threads.emplace_back(run_io);
+  run_io();
   for (auto& t : threads) t.join();
   if (stopper_.joinable()) stopper_.join();
   spdlog::info("sodasumo-server stopped");

@@ -107,6 +107,16 @@ std::string metrics::render(const gauges& g) const {
   line("# HELP sodasumo_viewer_skips_total Times a slow viewer's queued frames were dropped.");
   line("# TYPE sodasumo_viewer_skips_total counter");
   line(fmt::format("sodasumo_viewer_skips_total {}", skips_.load(std::memory_order_relaxed)));
+  line("# HELP sodasumo_handler_errors_total Exceptions caught and answered instead of stopping "
+       "the server, by where and kind (busy: the database was locked).");
+  line("# TYPE sodasumo_handler_errors_total counter");
+  for (std::size_t s = 0; s < failure_sources.size(); ++s) {
+    for (std::size_t busy = 0; busy < 2; ++busy) {
+      line(fmt::format("sodasumo_handler_errors_total{{source=\"{}\",kind=\"{}\"}} {}",
+                       failure_sources[s], busy ? "busy" : "internal",
+                       handler_errors_[s][busy].load(std::memory_order_relaxed)));
+    }
+  }
   return out;
 }
 

@@ -15,6 +15,11 @@
 
 namespace soda::server {
 
+// Where an exception was caught instead of stopping the process
+// (http/handler_guard): a request's handler, a WebSocket upgrade check, a
+// worker-pool job, or an IO-thread callback outside any request.
+enum class failure_source { http, websocket, worker, io };
+
 class metrics {
  public:
   // `routes` names the route templates; index route_count() is "unmatched".
@@ -28,6 +33,12 @@ class metrics {
   void add_live_bouts(int delta) { live_bouts_.fetch_add(delta, std::memory_order_relaxed); }
   // A slow viewer's queued frames were dropped (it resumes at a keyframe).
   void record_skip() { skips_.fetch_add(1, std::memory_order_relaxed); }
+  // An exception caught and answered (or logged) instead of ending the
+  // process; `busy` when it was SQLite's lock timeout.
+  void record_handler_error(failure_source source, bool busy) {
+    handler_errors_[static_cast<std::size_t>(source)][busy ? 1 : 0].fetch_add(
+        1, std::memory_order_relaxed);
+  }
 
   struct gauges {
     int queue_depth = 0;
@@ -57,6 +68,9 @@ class metrics {
   std::atomic<int> viewers_{0};
   std::atomic<int> live_bouts_{0};
   std::atomic<std::uint64_t> skips_{0};
+  static constexpr std::array<std::string_view, 4> failure_sources = {"http", "websocket", "worker",
+                                                                      "io"};
+  std::array<std::array<std::atomic<std::uint64_t>, 2>, failure_sources.size()> handler_errors_{};
 };
 
 }  // namespace soda::server

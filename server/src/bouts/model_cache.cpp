@@ -4,6 +4,7 @@
 
 #include "soda/bout.hpp"
 #include "soda/model_xml.hpp"
+#include "soda/utf8.hpp"
 
 namespace soda::server::bouts {
 
@@ -15,7 +16,10 @@ std::shared_ptr<const cached_model> model_cache::get(storage::row_id id) {
   const auto record = store_.model(id);
   const auto xml = store_.model_xml(id);
   if (!record || !xml) throw std::runtime_error("model " + std::to_string(id) + " does not exist");
-  auto loaded = load_model(*xml);
+  // The loader refuses text that is not UTF-8, which an upload from before it
+  // did may hold (in a comment, say). Its numbers are ASCII either way, so a
+  // repaired copy plays the same bout; the store keeps the upload as it was.
+  auto loaded = load_model(valid_utf8(*xml) ? *xml : repair_utf8(*xml));
   if (!loaded) {
     throw std::runtime_error("model " + std::to_string(id) + " no longer loads: " +
                              loaded.error().to_string());

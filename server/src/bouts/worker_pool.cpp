@@ -8,6 +8,27 @@
 
 namespace soda::server::bouts {
 
+namespace {
+
+// A job (a replay, a broadcast's stored result) or a result listener that
+// throws is logged and counted; the worker goes on with the next. A job that
+// was to answer a request and threw leaves its responder unanswered, and
+// http/handler_guard answers that request with a 500.
+template <class F>
+void run_guarded(metrics& stats, const char* doing, F&& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    stats.record_handler_error(failure_source::worker, false);
+    spdlog::error("worker: {}: {}", doing, e.what());
+  } catch (...) {
+    stats.record_handler_error(failure_source::worker, false);
+    spdlog::error("worker: {}: an exception that is not a std::exception", doing);
+  }
+}
+
+}  // namespace
+
 worker_pool::worker_pool(storage::store& store, model_cache& models, metrics& m,
                          pool_settings settings, result_listener on_result)
     : store_(store),
@@ -37,7 +58,7 @@ void worker_pool::stop() {
     std::scoped_lock lock(mutex_);
     left.swap(jobs_);
   }
-  for (auto& job : left) job();
+  for (auto& job : left) run_guarded(metrics_, "job", job);
 }
 
 void worker_pool::wake() {
@@ -57,7 +78,7 @@ void worker_pool::post(std::function<void()> job) {
     }
   }
   if (job) {
-    job();  // stopping: run it here rather than drop it
+    run_guarded(metrics_, "job", job);  // stopping: run it here rather than drop it
   } else {
     cv_.notify_one();
   }
@@ -75,13 +96,14 @@ void worker_pool::work() {
       }
     }
     if (job) {
-      job();
+      run_guarded(metrics_, "job", job);
       continue;
     }
     try {
       if (run_one_bout()) continue;
       if (settings_.ladder && store_.top_up_ladder(settings_.pending_ladder_matches) > 0) continue;
     } catch (const std::exception& e) {
+      metrics_.record_handler_error(failure_source::worker, false);
       spdlog::error("worker: {}", e.what());
     }
     std::unique_lock lock(mutex_);
@@ -157,7 +179,7 @@ void worker_pool::settle(storage::bout_record bout, std::optional<storage::store
   metrics_.record_bout(bout.spec.kind, done, wall, bout.spec.seconds);
   spdlog::debug("bout {} ({} {} v {}) {} in {:.1f} ms", bout.id, bout.spec.kind, bout.left_name,
                 bout.right_name, bout.status, wall.count() * 1e3);
-  if (on_result_) on_result_(bout, match_completed);
+  if (on_result_) run_guarded(metrics_, "result listener", [&] { on_result_(bout, match_completed); });
 }
 
 }  // namespace soda::server::bouts

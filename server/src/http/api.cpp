@@ -1,5 +1,7 @@
 #include "http/api.hpp"
 
+#include "http/handler_guard.hpp"
+#include "soda/utf8.hpp"
 #include "tokens.hpp"
 
 namespace soda::server::http {
@@ -69,6 +71,23 @@ void api::add_routes() {
 }
 
 void api::handle(const request& req, const route_match& m, responder respond) const {
+  guard(req, s_.stats, std::move(respond), [&](responder answer) { dispatch(req, m, std::move(answer)); });
+}
+
+std::optional<reply> api::refuse_target(const request& req) {
+  if (valid_utf8(req.target())) return std::nullopt;
+  return error_reply(req, beast_http::status::bad_request, "bad_request",
+                     "the request target is not valid UTF-8 (" +
+                         describe_invalid_utf8(req.target()) + ")",
+                     {{"where", "target"}});
+}
+
+void api::dispatch(const request& req, const route_match& m, responder respond) const {
+  // The target is the one part of a request every route quotes back (a path
+  // segment in "there is no bout ..."); refuse it whole before any route
+  // sees it. Percent-escapes stay undecoded in paths, and queries check
+  // what they decode to (request_parsing).
+  if (auto refused = refuse_target(req)) return respond(std::move(*refused));
   if (m.found) return m.found->fn(req, m, std::move(respond));
   if (!m.allow.empty()) {
     auto r = error_reply(req, beast_http::status::method_not_allowed, "method_not_allowed",

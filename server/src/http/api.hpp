@@ -45,6 +45,7 @@ class api {
 
   const router& routes() const { return router_; }
   // Dispatches: unknown paths get 404, known paths with another method 405.
+  // Guarded (http/handler_guard): an exception is this request's 500 or 503.
   void handle(const request& req, const route_match& m, responder respond) const;
   void set_stopping() { stopping_ = true; }
   // A WebSocket upgrade request: what it asks to watch (the viewer is then
@@ -54,6 +55,11 @@ class api {
 
  private:
   void add_routes();
+  void dispatch(const request& req, const route_match& m, responder respond) const;
+  // 400 for a target that is not UTF-8, which every route might quote back.
+  static std::optional<reply> refuse_target(const request& req);
+  std::variant<watch_target, reply> check_websocket_target(const request& req,
+                                                           const route_match& m) const;
   std::optional<identity> authenticate(const request& req) const;
 
   // api_accounts.cpp

@@ -8,14 +8,14 @@ namespace soda::server::http {
 
 void api::create_account(const request& req, const route_match&, responder respond) const {
   using status = beast_http::status;
-  const auto body = nlohmann::json::parse(req.body(), nullptr, false);
-  if (body.is_discarded() || !body.is_object()) {
-    return respond(error_reply(req, status::bad_request, "bad_request",
-                               "the body must be a JSON object such as {\"name\":\"alice\"}"));
+  const auto parsed = parse_json_object(req.body(), "{\"name\":\"alice\"}");
+  if (!parsed) {
+    return respond(error_reply(req, status::bad_request, "bad_request", parsed.error().message,
+                               {{"where", parsed.error().where}}));
   }
-  const auto name = body.value("name", nlohmann::json()).is_string()
-                        ? body["name"].get<std::string>()
-                        : std::string();
+  const auto& body = *parsed;
+  const auto it = body.find("name");
+  const auto name = it != body.end() && it->is_string() ? it->get<std::string>() : std::string();
   if (!valid_account_name(name)) {
     return respond(error_reply(req, status::bad_request, "bad_name",
                                "an account name is 1 to 32 letters, digits, '_', '-' or '.'",

@@ -1,6 +1,7 @@
 // Bouts on request, bout status and lists, replays.
 #include "http/api.hpp"
 #include "http/request_parsing.hpp"
+#include "json_text.hpp"
 #include "json_views.hpp"
 #include "soda/bout.hpp"
 #include "soda/ruleset.hpp"
@@ -20,21 +21,20 @@ reply bad_field(const request& req, std::string where, std::string message) {
 void api::create_bout(const request& req, const route_match&, responder respond) const {
   const auto who = authenticate(req);
   if (!who) return respond(unauthorized_reply(req));
-  const auto body = nlohmann::json::parse(req.body(), nullptr, false);
-  if (body.is_discarded() || !body.is_object()) {
-    return respond(error_reply(req, status::bad_request, "bad_request",
-                               "the body must be a JSON object such as {\"left\":1,\"right\":2}"));
+  const auto parsed = parse_json_object(req.body(), "{\"left\":1,\"right\":2}");
+  if (!parsed) {
+    return respond(error_reply(req, status::bad_request, "bad_request", parsed.error().message,
+                               {{"where", parsed.error().where}}));
   }
+  const auto& body = *parsed;
   storage::bout_spec spec;
   spec.kind = "challenge";
   spec.ruleset = s_.settings.ladder_settings.ruleset;
   if (who->account) spec.requested_by = who->account->id;
   for (const char* side : {"left", "right"}) {
-    const auto it = body.find(side);
-    if (it == body.end() || !it->is_number_integer() || it->get<storage::row_id>() <= 0) {
-      return respond(bad_field(req, side, std::string(side) + " must be a model id"));
-    }
-    const auto id = it->get<storage::row_id>();
+    const auto field = model_id_field(body, side);
+    if (!field) return respond(bad_field(req, field.error().where, field.error().message));
+    const auto id = *field;
     const auto model = s_.store.model(id);
     if (!model) {
       return respond(error_reply(req, status::not_found, "not_found",
@@ -52,13 +52,9 @@ void api::create_bout(const request& req, const route_match&, responder respond)
     }
     spec.ruleset = it->get<std::string>();
   }
-  if (auto it = body.find("seconds"); it != body.end()) {
-    if (!it->is_number_integer() || it->get<int>() < 1 || it->get<int>() > max_bout_seconds) {
-      return respond(bad_field(req, "seconds", "seconds must be a whole number from 1 to " +
-                                                   std::to_string(max_bout_seconds)));
-    }
-    spec.seconds = it->get<int>();
-  }
+  const auto seconds = int_field(body, "seconds", 1, max_bout_seconds);
+  if (!seconds) return respond(bad_field(req, seconds.error().where, seconds.error().message));
+  if (*seconds) spec.seconds = static_cast<int>(**seconds);
   if (auto it = body.find("directions"); it != body.end()) {
     if (!it->is_object()) {
       return respond(bad_field(req, "directions", "directions must be an object {\"left\",\"right\"}"));
@@ -90,7 +86,7 @@ void api::create_bout(const request& req, const route_match&, responder respond)
   s_.pool.wake();
   const auto url = "/api/bouts/" + std::to_string(id);
   auto res = json_response(req, status::accepted,
-                           nlohmann::json{{"id", id}, {"status", "queued"}, {"url", url}}.dump());
+                           to_json_text({{"id", id}, {"status", "queued"}, {"url", url}}));
   res.set(beast_http::field::location, url);
   respond(make_reply(req, std::move(res)));
 }

@@ -8,6 +8,7 @@
 
 #include "http/api.hpp"
 #include "http/request_parsing.hpp"
+#include "json_text.hpp"
 #include "leagues/standings.hpp"
 #include "leagues/utc_time.hpp"
 #include "soda/ruleset.hpp"
@@ -138,13 +139,10 @@ json standings_json(const storage::league_detail& d) {
 }
 
 // An optional whole-number field within [lo, hi]; the default when absent.
-std::optional<int> int_field(const json& body, const char* key, int fallback, int lo, int hi) {
-  const auto it = body.find(key);
-  if (it == body.end()) return fallback;
-  if (!it->is_number_integer()) return std::nullopt;
-  const auto v = it->get<std::int64_t>();
-  if (v < lo || v > hi) return std::nullopt;
-  return static_cast<int>(v);
+std::optional<int> int_or(const json& body, const char* key, int fallback, int lo, int hi) {
+  const auto v = int_field(body, key, lo, hi);
+  if (!v) return std::nullopt;
+  return *v ? static_cast<int>(**v) : fallback;
 }
 
 }  // namespace
@@ -156,12 +154,13 @@ void api::create_league(const request& req, const route_match&, responder respon
     return respond(error_reply(req, status::forbidden, "forbidden",
                                "the admin token owns no leagues; create one with an account's token"));
   }
-  const auto body = json::parse(req.body(), nullptr, false);
-  if (body.is_discarded() || !body.is_object()) {
-    return respond(error_reply(req, status::bad_request, "bad_request",
-                               "the body must be a JSON object such as "
-                               "{\"name\":\"friday\",\"start_at\":\"2030-01-01T18:00:00Z\"}"));
+  const auto parsed =
+      parse_json_object(req.body(), "{\"name\":\"friday\",\"start_at\":\"2030-01-01T18:00:00Z\"}");
+  if (!parsed) {
+    return respond(error_reply(req, status::bad_request, "bad_request", parsed.error().message,
+                               {{"where", parsed.error().where}}));
   }
+  const auto& body = *parsed;
   storage::new_league l;
   l.owner_id = who->account->id;
   const auto name = body.find("name");
@@ -176,7 +175,7 @@ void api::create_league(const request& req, const route_match&, responder respon
     }
     l.ruleset = it->get<std::string>();
   }
-  const auto seconds = int_field(body, "seconds", default_league_seconds, 1, max_league_seconds);
+  const auto seconds = int_or(body, "seconds", default_league_seconds, 1, max_league_seconds);
   if (!seconds) {
     return respond(bad_field(req, "seconds", "seconds must be a whole number from 1 to " +
                                                  std::to_string(max_league_seconds)));
@@ -199,7 +198,7 @@ void api::create_league(const request& req, const route_match&, responder respon
   }
   l.start_at = leagues::format_utc(*start_at);
   const int min_interval = s_.settings.min_round_interval;
-  const auto interval = int_field(body, "round_interval",
+  const auto interval = int_or(body, "round_interval",
                                   std::max(default_round_interval, min_interval), min_interval,
                                   max_round_interval);
   if (!interval) {
@@ -216,7 +215,7 @@ void api::create_league(const request& req, const route_match&, responder respon
     }
     l.recurrence = r;
   }
-  const auto entries = int_field(body, "max_entries", default_max_entries, min_entries, max_entries);
+  const auto entries = int_or(body, "max_entries", default_max_entries, min_entries, max_entries);
   if (!entries) {
     return respond(bad_field(req, "max_entries", "max_entries must be a whole number from " +
                                                      std::to_string(min_entries) + " to " +
@@ -230,7 +229,7 @@ void api::create_league(const request& req, const route_match&, responder respon
                                    std::to_string(s_.settings.max_leagues_per_account) +
                                    " open or running leagues"));
   }
-  auto res = json_response(req, status::created, league_json(*created).dump());
+  auto res = json_response(req, status::created, to_json_text(league_json(*created)));
   res.set(beast_http::field::location, "/api/leagues/" + std::to_string(created->id));
   respond(make_reply(req, std::move(res)));
 }
@@ -285,16 +284,14 @@ void api::enter_league(const request& req, const route_match& m, responder respo
     return respond(error_reply(req, status::not_found, "not_found",
                                "there is no league " + m.params.at(0)));
   }
-  const auto body = json::parse(req.body(), nullptr, false);
-  if (body.is_discarded() || !body.is_object()) {
-    return respond(error_reply(req, status::bad_request, "bad_request",
-                               "the body must be a JSON object such as {\"model_id\":3}"));
+  const auto parsed = parse_json_object(req.body(), "{\"model_id\":3}");
+  if (!parsed) {
+    return respond(error_reply(req, status::bad_request, "bad_request", parsed.error().message,
+                               {{"where", parsed.error().where}}));
   }
-  const auto field = body.find("model_id");
-  if (field == body.end() || !field->is_number_integer() || field->get<storage::row_id>() <= 0) {
-    return respond(bad_field(req, "model_id", "model_id must be a model id"));
-  }
-  const auto model_id = field->get<storage::row_id>();
+  const auto field = model_id_field(*parsed, "model_id");
+  if (!field) return respond(bad_field(req, field.error().where, field.error().message));
+  const auto model_id = *field;
   const auto model = s_.store.model(model_id);
   if (!model) {
     return respond(error_reply(req, status::not_found, "not_found",

@@ -2,6 +2,7 @@
 // handshake, so a bad id or speed is an ordinary HTTP error, and the answer
 // to a plain GET on them.
 #include "http/api.hpp"
+#include "http/handler_guard.hpp"
 #include "http/request_parsing.hpp"
 
 namespace soda::server::http {
@@ -16,6 +17,19 @@ constexpr double max_speed = 16;
 
 std::variant<watch_target, reply> api::websocket_target(const request& req,
                                                         const route_match& m) const {
+  try {
+    return check_websocket_target(req, m);
+  } catch (...) {
+    const auto kind = classify(std::current_exception());
+    report_failure(s_.stats, failure_source::websocket, kind, describe_request(req),
+                   current_exception_text());
+    return failure_reply(req.version(), req.keep_alive(), req.method(), kind);
+  }
+}
+
+std::variant<watch_target, reply> api::check_websocket_target(const request& req,
+                                                              const route_match& m) const {
+  if (auto refused = refuse_target(req)) return std::move(*refused);
   if (stopping_) {
     return error_reply(req, status::service_unavailable, "stopping", "the server is stopping");
   }

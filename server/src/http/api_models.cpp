@@ -3,6 +3,7 @@
 
 #include "http/api.hpp"
 #include "http/request_parsing.hpp"
+#include "json_text.hpp"
 #include "json_views.hpp"
 #include "soda/model_hash.hpp"
 #include "soda/model_xml.hpp"
@@ -79,7 +80,7 @@ void api::upload_model(const request& req, const route_match& m, responder respo
   const auto& model = std::get<storage::model_record>(outcome);
   s_.ladder.invalidate();
   s_.pool.wake();
-  auto res = json_response(req, status::created, model_json(model, std::nullopt).dump());
+  auto res = json_response(req, status::created, to_json_text(model_json(model, std::nullopt)));
   res.set(beast_http::field::location, "/api/models/" + std::to_string(model.id));
   respond(make_reply(req, std::move(res)));
 }

@@ -1,5 +1,7 @@
 #include "http/response.hpp"
 
+#include "json_text.hpp"
+
 namespace soda::server::http {
 namespace {
 
@@ -28,7 +30,7 @@ string_response error_response(const request& req, beast_http::status status, st
   nlohmann::json error = std::move(extra);
   error["code"] = code;
   error["message"] = std::move(message);
-  return json_response(req, status, nlohmann::json{{"error", std::move(error)}}.dump());
+  return json_response(req, status, to_json_text({{"error", std::move(error)}}));
 }
 
 reply json_reply(const request& req, beast_http::status status, std::string serialized) {
@@ -36,7 +38,7 @@ reply json_reply(const request& req, beast_http::status status, std::string seri
 }
 
 reply json_reply(const request& req, beast_http::status status, const nlohmann::json& body) {
-  return json_reply(req, status, body.dump());
+  return json_reply(req, status, to_json_text(body));
 }
 
 reply text_reply(const request& req, beast_http::status status, std::string body,
@@ -58,7 +60,7 @@ reply unauthorized_reply(const request& req) {
                          : "this needs an API token: send 'Authorization: Bearer <token>' "
                            "(POST /api/accounts gives you one)"}}}};
   auto res = base(req.version(), req.keep_alive(), beast_http::status::unauthorized,
-                  "application/json", body.dump());
+                  "application/json", to_json_text(body));
   res.set(beast_http::field::www_authenticate, "Bearer");
   return make_reply(req, std::move(res));
 }
@@ -66,7 +68,7 @@ reply unauthorized_reply(const request& req) {
 reply error_reply(unsigned version, beast_http::status status, std::string_view code,
                   std::string message) {
   nlohmann::json body{{"error", {{"code", code}, {"message", std::move(message)}}}};
-  return make_reply(base(version, false, status, "application/json", body.dump()));
+  return make_reply(base(version, false, status, "application/json", to_json_text(body)));
 }
 
 }  // namespace soda::server::http

@@ -6,6 +6,8 @@
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
+#include "json_text.hpp"
+
 namespace soda::server::http {
 
 namespace beast = boost::beast;
@@ -124,19 +126,19 @@ void websocket_session::deliver_on_strand(live::outgoing m) {
     if (skipping_) {
       if (m.role != live::message_role::keyframe) return;
       push(live::control_message(
-          nlohmann::json{{"type", "skipped"}, {"from", skip_from_}, {"to", m.frame - 1}}.dump()));
+          to_json_text({{"type", "skipped"}, {"from", skip_from_}, {"to", m.frame - 1}})));
       skipping_ = false;
     } else if (queue_.size() >= limits_.messages || queued_bytes_ >= limits_.bytes) {
       drop_queued_frames(m.frame);
       if (m.role != live::message_role::keyframe) return;
       push(live::control_message(
-          nlohmann::json{{"type", "skipped"}, {"from", skip_from_}, {"to", m.frame - 1}}.dump()));
+          to_json_text({{"type", "skipped"}, {"from", skip_from_}, {"to", m.frame - 1}})));
       skipping_ = false;
     }
   } else if (m.role == live::message_role::trailer && skipping_) {
     // Land on the last frame before the trailer, which only follows it.
     push(live::control_message(
-        nlohmann::json{{"type", "skipped"}, {"from", skip_from_}, {"to", m.frame - 1}}.dump()));
+        to_json_text({{"type", "skipped"}, {"from", skip_from_}, {"to", m.frame - 1}})));
     push({m.final_keyframe, live::message_role::keyframe, m.frame, nullptr});
     skipping_ = false;
   }

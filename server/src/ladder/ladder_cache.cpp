@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "json_text.hpp"
 #include "json_views.hpp"
 
 namespace soda::server::ladder {
@@ -58,7 +59,7 @@ std::shared_ptr<const std::string> ladder_cache::page(int offset, int limit) {
                         {"offset", offset},
                         {"limit", limit},
                         {"generation", s->generation}};
-    auto serialized = std::make_shared<const std::string>(body.dump());
+    auto serialized = std::make_shared<const std::string>(to_json_text(body));
     // Odd offsets and limits are served but not all kept, so no client can
     // grow the cache without bound.
     if (s->pages.size() < max_cached_pages) s->pages.emplace(std::pair{offset, limit}, serialized);

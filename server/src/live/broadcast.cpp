@@ -6,6 +6,8 @@
 #include <boost/asio/dispatch.hpp>
 #include <boost/asio/post.hpp>
 
+#include "json_text.hpp"
+
 namespace soda::server::live {
 
 namespace net = boost::asio;
@@ -52,7 +54,7 @@ std::vector<outgoing> broadcast::catch_up(const std::string& channel) const {
                        {"viewers", viewers() + 1},
                        {"bout", info_.bout}};
   if (!channel.empty()) hello["channel"] = channel;
-  std::vector<outgoing> out{control_message(hello.dump())};
+  std::vector<outgoing> out{control_message(to_json_text(hello))};
   if (released_ < 0) return out;  // the header goes out at start()
   out.push_back({tape_.header(), message_role::header, 0, nullptr});
   if (released_ == 0) return out;
@@ -108,7 +110,7 @@ void broadcast::complete(nlohmann::json final_bout, std::function<void()> after)
     self->timer_.cancel();
     const outgoing trailer{self->tape_.trailer(), message_role::trailer, self->tape_.frames(),
                            self->tape_.final_keyframe()};
-    const auto result = control_message(nlohmann::json{{"type", "result"}, {"bout", final_bout}}.dump());
+    const auto result = control_message(to_json_text({{"type", "result"}, {"bout", final_bout}}));
     for (auto& g : self->groups_) g->finish({trailer, result});
     self->groups_.clear();
     if (after) after();

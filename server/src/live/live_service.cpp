@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "json_text.hpp"
 #include "json_views.hpp"
 
 namespace soda::server::live {
@@ -21,10 +22,10 @@ nlohmann::json error_json(std::string_view code, const std::string& message) {
 }
 
 void tell_failed(viewer& v, const storage::bout_record& b) {
-  v.deliver(control_message(error_json("bout_failed", "bout " + std::to_string(b.id) +
+  v.deliver(control_message(to_json_text(error_json("bout_failed", "bout " + std::to_string(b.id) +
                                                           " failed: " +
                                                           b.error.value_or("unknown error"))
-                                .dump()));
+                                )));
   v.close(1000, "bout failed");
 }
 
@@ -162,7 +163,7 @@ void live_service::watch_bout(storage::row_id id, double speed, std::shared_ptr<
     if (!live_.contains(id)) {
       // Still waiting (the waiter is ours to keep): say so.
       v->deliver(control_message(
-          nlohmann::json{{"type", "waiting"}, {"bout", live_view(*b)}}.dump()));
+          to_json_text({{"type", "waiting"}, {"bout", live_view(*b)}})));
     }
     return;
   }
@@ -191,12 +192,12 @@ void live_service::play_replay(const storage::bout_record& b, double speed,
   auto& ex = ioc_;
   replays_.fetch(b.id, [&ex, b, speed, v, final_bout](bouts::replay_outcome out) {
     if (out.failure) {
-      v->deliver(control_message(error_json("replay_unavailable", out.message).dump()));
+      v->deliver(control_message(to_json_text(error_json("replay_unavailable", out.message))));
       return v->close(1011, "replay unavailable");
     }
     auto tape = frame_tape::from_replay_file(*out.bytes);
     if (!tape) {
-      v->deliver(control_message(error_json("replay_unavailable", tape.error()).dump()));
+      v->deliver(control_message(to_json_text(error_json("replay_unavailable", tape.error()))));
       return v->close(1011, "replay unavailable");
     }
     broadcast_info info{b.id, b.spec.kind == "league", 0, final_bout, "replay", speed};

@@ -1,5 +1,7 @@
 #include "storage/database.hpp"
 
+#include "storage/sql_functions.hpp"
+
 #include <stdexcept>
 
 #include <SQLiteCpp/Transaction.h>
@@ -16,6 +18,7 @@ SQLite::Database open_database(const std::string& path, std::span<const migratio
     db.exec("PRAGMA journal_mode = WAL");
     db.exec("PRAGMA synchronous = NORMAL");  // WAL + NORMAL survives a process crash
     db.exec("PRAGMA foreign_keys = ON");
+    register_sql_functions(db);  // migrations use them (0004_repair_names.sql)
 
     const int current = schema_version(db);
     const int newest = migrations.empty() ? 0 : migrations.back().version;

@@ -9,7 +9,11 @@ info:
     Writes need `Authorization: Bearer <token>` (POST /api/accounts gives a token once).
     Limits (flags in docs/server.md): request body 1 MiB, headers 8 KiB, 30 s to read a
     request; models as docs/models.md; 20 uploads per account per hour; 20 queued
-    challenges per account; pages of at most 200; leagues as docs/leagues.md.
+    challenges per account; pages of at most 200, offsets of at most 1000000; leagues as
+    docs/leagues.md. Text is UTF-8 everywhere: a target, query parameter or JSON body that is not
+    is a 400 (`where` says which), a model file a 422. Integers are whole and in range (a float or
+    a number out of range is a 400, never rounded). Any route may answer 500 `internal` (a bug; the
+    server goes on) and any write 503 `busy` with Retry-After (the database stayed locked).
 servers:
   - url: http://127.0.0.1:8080
 components:
@@ -26,7 +30,7 @@ components:
     offset:
       name: offset
       in: query
-      schema: {type: integer, minimum: 0, default: 0}
+      schema: {type: integer, minimum: 0, maximum: 1000000, default: 0}
     limit:
       name: limit
       in: query
@@ -34,6 +38,18 @@ components:
   responses:
     error:
       description: An error
+      content:
+        application/json:
+          schema: {$ref: '#/components/schemas/Error'}
+    internal:
+      description: A bug in the server (code `internal`); the error is in its log, and the server goes on
+      content:
+        application/json:
+          schema: {$ref: '#/components/schemas/Error'}
+    busy:
+      description: The database stayed locked past its busy timeout (code `busy`); try again after Retry-After
+      headers:
+        Retry-After: {schema: {type: integer}, description: seconds}
       content:
         application/json:
           schema: {$ref: '#/components/schemas/Error'}
@@ -279,6 +295,7 @@ paths:
                   running: {type: integer}
                   ruleset: {type: string}
         '503': {$ref: '#/components/responses/error'}
+        '500': {$ref: '#/components/responses/internal'}
   /metrics:
     get:
       summary: Prometheus text format
@@ -287,6 +304,7 @@ paths:
           description: "sodasumo_http_requests_total, sodasumo_http_request_duration_seconds, sodasumo_queue_depth, sodasumo_bouts_running, sodasumo_bouts_total, sodasumo_bout_seconds_total, sodasumo_bout_simulated_seconds_total, sodasumo_websocket_viewers"
           content:
             text/plain: {}
+        '500': {$ref: '#/components/responses/internal'}
   /api/accounts:
     post:
       summary: Create an account; the token is shown once
@@ -307,6 +325,8 @@ paths:
               schema: {$ref: '#/components/schemas/Account'}
         '400': {$ref: '#/components/responses/error'}
         '409': {$ref: '#/components/responses/error'}
+        '500': {$ref: '#/components/responses/internal'}
+        '503': {$ref: '#/components/responses/busy'}
   /api/accounts/me:
     get:
       summary: The account the token belongs to
@@ -318,6 +338,7 @@ paths:
             application/json:
               schema: {$ref: '#/components/schemas/Account'}
         '401': {$ref: '#/components/responses/error'}
+        '500': {$ref: '#/components/responses/internal'}
   /api/models:
     post:
       summary: Upload a model (the raw SodaConstructor XML as the body)
@@ -360,6 +381,8 @@ paths:
           content:
             application/json:
               schema: {$ref: '#/components/schemas/Error'}
+        '500': {$ref: '#/components/responses/internal'}
+        '503': {$ref: '#/components/responses/busy'}
     get:
       summary: All models, oldest first
       parameters:
@@ -384,6 +407,7 @@ paths:
                   limit: {type: integer}
         '400': {$ref: '#/components/responses/error'}
         '404': {$ref: '#/components/responses/error'}
+        '500': {$ref: '#/components/responses/internal'}
   /api/models/{id}:
     get:
       summary: A model with its recent bouts and rating history
@@ -395,6 +419,7 @@ paths:
             application/json:
               schema: {$ref: '#/components/schemas/ModelDetail'}
         '404': {$ref: '#/components/responses/error'}
+        '500': {$ref: '#/components/responses/internal'}
   /api/models/{id}/xml:
     get:
       summary: The uploaded file, byte for byte
@@ -405,6 +430,7 @@ paths:
           content:
             application/xml: {}
         '404': {$ref: '#/components/responses/error'}
+        '500': {$ref: '#/components/responses/internal'}
   /api/models/{id}/retire:
     post:
       summary: Take a model off the ladder (its owner or the admin); its history stays
@@ -419,6 +445,8 @@ paths:
         '401': {$ref: '#/components/responses/error'}
         '403': {$ref: '#/components/responses/error'}
         '404': {$ref: '#/components/responses/error'}
+        '500': {$ref: '#/components/responses/internal'}
+        '503': {$ref: '#/components/responses/busy'}
   /api/ladder:
     get:
       summary: Active models by rating (then lower deviation, then id)
@@ -441,6 +469,7 @@ paths:
                   limit: {type: integer}
                   generation: {type: integer, description: changes whenever the ladder does}
         '400': {$ref: '#/components/responses/error'}
+        '500': {$ref: '#/components/responses/internal'}
   /api/bouts:
     post:
       summary: Ask for an unrated bout between two models
@@ -481,6 +510,8 @@ paths:
         '404': {$ref: '#/components/responses/error'}
         '409': {$ref: '#/components/responses/error'}
         '429': {$ref: '#/components/responses/error'}
+        '500': {$ref: '#/components/responses/internal'}
+        '503': {$ref: '#/components/responses/busy'}
     get:
       summary: Recent bouts, newest first
       parameters:
@@ -500,6 +531,7 @@ paths:
                     type: array
                     items: {$ref: '#/components/schemas/Bout'}
         '400': {$ref: '#/components/responses/error'}
+        '500': {$ref: '#/components/responses/internal'}
   /api/bouts/{id}:
     get:
       summary: A bout and, once done, its result
@@ -511,6 +543,7 @@ paths:
             application/json:
               schema: {$ref: '#/components/schemas/Bout'}
         '404': {$ref: '#/components/responses/error'}
+        '500': {$ref: '#/components/responses/internal'}
   /api/bouts/{id}/replay:
     get:
       summary: The bout's replay (docs/replay-format.md), played again and checked against its hash
@@ -543,6 +576,7 @@ paths:
         '404': {$ref: '#/components/responses/error'}
         '426': {$ref: '#/components/responses/error'}
         '503': {$ref: '#/components/responses/error'}
+        '500': {$ref: '#/components/responses/internal'}
   /api/tv:
     get:
       summary: "WebSocket: the TV channel, one bout after another (docs/live.md)"
@@ -550,6 +584,7 @@ paths:
         '101': {description: Switching to the WebSocket protocol}
         '426': {$ref: '#/components/responses/error'}
         '503': {$ref: '#/components/responses/error'}
+        '500': {$ref: '#/components/responses/internal'}
   /api/leagues:
     post:
       summary: Create a league season (a double round robin); limits in docs/leagues.md
@@ -581,6 +616,8 @@ paths:
         '401': {$ref: '#/components/responses/error'}
         '403': {$ref: '#/components/responses/error'}
         '409': {$ref: '#/components/responses/error'}
+        '500': {$ref: '#/components/responses/internal'}
+        '503': {$ref: '#/components/responses/busy'}
     get:
       summary: League seasons, newest first
       parameters:
@@ -604,6 +641,7 @@ paths:
                   offset: {type: integer}
                   limit: {type: integer}
         '400': {$ref: '#/components/responses/error'}
+        '500': {$ref: '#/components/responses/internal'}
   /api/leagues/{id}:
     get:
       summary: A season with its entries, schedule, fixtures and standings
@@ -615,6 +653,7 @@ paths:
             application/json:
               schema: {$ref: '#/components/schemas/LeagueDetail'}
         '404': {$ref: '#/components/responses/error'}
+        '500': {$ref: '#/components/responses/internal'}
   /api/leagues/{id}/entries:
     post:
       summary: Enter one of your models before the season starts
@@ -640,3 +679,5 @@ paths:
         '403': {$ref: '#/components/responses/error'}
         '404': {$ref: '#/components/responses/error'}
         '409': {$ref: '#/components/responses/error'}
+        '500': {$ref: '#/components/responses/internal'}
+        '503': {$ref: '#/components/responses/busy'}

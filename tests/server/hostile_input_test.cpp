@@ -248,6 +248,13 @@ TEST_F(HostileInputTest, IntegersBeyondTheirRangeAreRefusedNeverTruncated) {
                      "bad_parameter", field);
     }
   }
+  // A start past 2262 overflowed the clock's nanoseconds when compared with now.
+  for (const auto* year : {"2263", "2347", "9999"}) {
+    const auto far = http_post(port, "/api/leagues",
+                               R"({"name":"far","start_at":")" + std::string(year) + R"(-01-01T18:00:00Z"})", auth);
+    expect_refusal(far, 400, "bad_parameter", "start_at");
+    EXPECT_EQ(message_of(far), "start_at is more than a year ahead");
+  }
   expect_refusal(http_post(port, "/api/leagues/1/entries", R"({"model_id":4294967297})", auth), 404,
                  "not_found");
   const auto created = http_post(port, "/api/leagues", league + "}", auth);

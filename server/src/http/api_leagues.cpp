@@ -189,7 +189,9 @@ void api::create_league(const request& req, const route_match&, responder respon
     return respond(bad_field(req, "start_at",
                              "start_at must be an ISO 8601 UTC time such as 2030-01-01T18:00:00Z"));
   }
-  const auto now = std::chrono::system_clock::now();
+  // Compared in start_at's milliseconds: a start as far as year 9999 fits them,
+  // while the clock's nanoseconds overflow past 2262 (found by fuzz_http_handler).
+  const auto now = std::chrono::time_point_cast<leagues::utc_ms::duration>(std::chrono::system_clock::now());
   if (*start_at < now - start_grace) {
     return respond(bad_field(req, "start_at", "start_at is in the past"));
   }

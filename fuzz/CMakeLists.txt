@@ -1,5 +1,7 @@
 # fuzz_model_loader: libFuzzer over soda::load_model and a short bout of what it
-# accepts. Clang only; fuzz/run.sh configures a build, seeds a corpus and runs it.
+# accepts; fuzz_http_handler: libFuzzer over the server's request handling
+# (Beast's parser, the router, http::api on a real SQLite store). Clang only;
+# fuzz/run.sh configures a build, seeds corpora and runs both.
 #
 # libFuzzer only steers by coverage it can see, so the engine is compiled again
 # here with the fuzzer's instrumentation (soda_common_fuzz, from soda_common's
@@ -41,3 +43,41 @@ add_executable(fuzz_model_loader model_loader_fuzzer.cpp)
 target_compile_options(fuzz_model_loader PRIVATE -fsanitize=fuzzer ${soda_fuzz_compile_flags})
 target_link_options(fuzz_model_loader PRIVATE -fsanitize=fuzzer,${soda_fuzz_sanitizers})
 target_link_libraries(fuzz_model_loader PRIVATE soda_common_fuzz soda_warnings)
+
+# The server, compiled again the same way (sodasumo_server_fuzz, from
+# sodasumo_server_lib's own source list and properties, on soda_common_fuzz),
+# so libFuzzer sees the coverage of the code under test. Only this library and
+# the engine are compiled in this build: no tests, CLI or server binary.
+if(NOT TARGET sodasumo_server_lib)
+  return()
+endif()
+get_target_property(soda_server_dir sodasumo_server_lib SOURCE_DIR)
+get_target_property(soda_server_sources sodasumo_server_lib SOURCES)
+set(soda_server_fuzz_sources "")
+foreach(src IN LISTS soda_server_sources)
+  cmake_path(ABSOLUTE_PATH src BASE_DIRECTORY "${soda_server_dir}")
+  list(APPEND soda_server_fuzz_sources "${src}")
+endforeach()
+add_library(sodasumo_server_fuzz STATIC ${soda_server_fuzz_sources})
+foreach(prop INCLUDE_DIRECTORIES COMPILE_DEFINITIONS COMPILE_OPTIONS PRECOMPILE_HEADERS
+             INTERFACE_INCLUDE_DIRECTORIES INTERFACE_COMPILE_DEFINITIONS)
+  get_target_property(value sodasumo_server_lib ${prop})
+  if(value)
+    set_property(TARGET sodasumo_server_fuzz PROPERTY ${prop} "${value}")
+  endif()
+endforeach()
+foreach(prop LINK_LIBRARIES INTERFACE_LINK_LIBRARIES)
+  get_target_property(value sodasumo_server_lib ${prop})
+  if(value)
+    list(TRANSFORM value REPLACE "^soda_common$" "soda_common_fuzz")
+    set_property(TARGET sodasumo_server_fuzz PROPERTY ${prop} "${value}")
+  endif()
+endforeach()
+target_compile_options(sodasumo_server_fuzz PRIVATE -fsanitize=fuzzer-no-link ${soda_fuzz_compile_flags})
+
+add_executable(fuzz_http_handler http_handler_fuzzer.cpp)
+target_compile_options(fuzz_http_handler PRIVATE -fsanitize=fuzzer ${soda_fuzz_compile_flags})
+target_compile_definitions(fuzz_http_handler PRIVATE
+  SODA_FUZZ_SEED_MODEL="${CMAKE_SOURCE_DIR}/models/bulldozer.xml")
+target_link_options(fuzz_http_handler PRIVATE -fsanitize=fuzzer,${soda_fuzz_sanitizers})
+target_link_libraries(fuzz_http_handler PRIVATE sodasumo_server_fuzz soda_warnings)

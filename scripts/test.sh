@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Sets up and runs every test: the CI build (warnings are errors) with its
 # tests, the web client's tests in headless Chromium against that build's
-# server, the same C++ tests under ASan+UBSan, and a short fuzzing run of the
-# model loader. This is what .ci/run calls. FUZZ_SECONDS (default 30) sets the last.
+# server, the same C++ tests under ASan+UBSan, and short fuzzing runs of the
+# model loader and of the server's request handling. This is what .ci/run
+# calls. FUZZ_SECONDS (default 30) and HTTP_FUZZ_SECONDS (default 60) set the last.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -18,4 +19,4 @@ cmake --preset asan >/dev/null
 cmake --build --preset asan
 ctest --preset asan
 
-bash fuzz/run.sh "${FUZZ_SECONDS:-30}"
+bash fuzz/run.sh "${FUZZ_SECONDS:-30}" "${HTTP_FUZZ_SECONDS:-60}"

@@ -10,6 +10,7 @@
 #include "http/handler_guard.hpp"
 #include "soda/model_hash.hpp"
 #include "soda/model_xml.hpp"
+#include "soda/utf8.hpp"
 #include "soda/vector_kernels.hpp"
 #include "tokens.hpp"
 
@@ -108,7 +109,10 @@ void app::seed(const std::string& folder) {
       spdlog::warn("seed {}: {}", path.string(), loaded.error().to_string());
       continue;
     }
-    storage::new_model m{house->id, path.stem().string(), xml, canonical_hash(*loaded),
+    // A file name is whatever bytes the file system holds: stored as UTF-8,
+    // within the 64-byte limit of a name, like every other name.
+    const auto name = std::string(truncate_utf8(repair_utf8(path.stem().string()), 64));
+    storage::new_model m{house->id, name, xml, canonical_hash(*loaded),
                          static_cast<int>(loaded->masses.size()),
                          static_cast<int>(loaded->springs.size()),
                          static_cast<int>(loaded->muscles.size())};

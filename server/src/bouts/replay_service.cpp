@@ -6,6 +6,29 @@
 #include "soda/replay.hpp"
 
 namespace soda::server::bouts {
+namespace {
+
+struct replay_cancelled {};
+
+// The recorder, stopping the engine at the next frame once the server stops:
+// a limit-sized replay is seconds of CPU that nobody will receive.
+class cancellable_recorder : public soda::frame_sink {
+ public:
+  explicit cancellable_recorder(const std::atomic<bool>& cancel) : cancel_(cancel) {}
+  void begin(const soda::bout_setup& s) override { inner_.begin(s); }
+  void frame(const soda::frame_view& v) override {
+    if (cancel_.load(std::memory_order_relaxed)) throw replay_cancelled{};
+    inner_.frame(v);
+  }
+  void end(const soda::bout_result& r) override { inner_.end(r); }
+  const std::vector<std::uint8_t>& bytes() const { return inner_.bytes(); }
+
+ private:
+  const std::atomic<bool>& cancel_;
+  soda::replay_recorder inner_;
+};
+
+}  // namespace
 
 void replay_service::fetch(storage::row_id id, std::function<void(replay_outcome)> done) {
   if (auto hit = cache_.find(id)) return done({std::move(hit), std::nullopt, {}});
@@ -21,27 +44,68 @@ void replay_service::fetch(storage::row_id id, std::function<void(replay_outcome
                      bout->engine_version.value_or("an unknown engine") + ", not " +
                      std::string(engine_version)});
   }
-  pool_.post([this, bout = std::move(*bout), done = std::move(done)] {
-    try {
-      const auto left = models_.get(bout.spec.left_id);
-      const auto right = models_.get(bout.spec.right_id);
-      soda::replay_recorder recorder;
-      const auto result = play(bout.spec, *left, *right, &recorder);
-      const auto hash = hash_hex(result.trajectory_hash);
-      if (hash != bout.result->trajectory_hash) {
-        spdlog::error("bout {}: replay hash {} differs from the stored {}", bout.id, hash,
-                      bout.result->trajectory_hash);
-        return done({nullptr, replay_failure::mismatch,
-                     "bout " + std::to_string(bout.id) + " played again to trajectory hash " + hash +
-                         ", not the stored " + bout.result->trajectory_hash});
-      }
-      auto bytes = std::make_shared<const std::vector<std::uint8_t>>(recorder.bytes());
-      cache_.insert(bout.id, bytes);
-      done({std::move(bytes), std::nullopt, {}});
-    } catch (const std::exception& e) {
-      done({nullptr, replay_failure::error, e.what()});
+  {
+    std::scoped_lock lock(mutex_);
+    if (auto it = waiting_.find(id); it != waiting_.end()) {
+      it->second.push_back(std::move(done));  // merged with the computation under way
+      return;
     }
-  });
+    // Registered before the job is posted, so a request arriving meanwhile
+    // joins it; and under the lock, so the job cannot answer before it is here.
+    waiting_[id].push_back(std::move(done));
+    replay_queue::job j{
+        [this, b = *bout](const std::atomic<bool>& cancel) { compute(b, cancel); },
+        [this, id] {
+          answer(id, {nullptr, replay_failure::stopping, "the server is stopping"});
+        }};
+    if (queue_.try_post(std::move(j))) return;
+    done = std::move(waiting_[id].back());
+    waiting_.erase(id);
+  }
+  if (queue_.stopping()) return done({nullptr, replay_failure::stopping, "the server is stopping"});
+  done({nullptr, replay_failure::busy,
+        "the server has as many replays waiting as it takes; try again in a few seconds"});
+}
+
+int replay_service::in_flight() const {
+  std::scoped_lock lock(mutex_);
+  return static_cast<int>(waiting_.size());
+}
+
+void replay_service::answer(storage::row_id id, const replay_outcome& out) {
+  std::vector<waiter> waiters;
+  {
+    std::scoped_lock lock(mutex_);
+    if (auto it = waiting_.find(id); it != waiting_.end()) {
+      waiters.swap(it->second);
+      waiting_.erase(it);
+    }
+  }
+  for (auto& w : waiters) w(out);
+}
+
+void replay_service::compute(const storage::bout_record& bout, const std::atomic<bool>& cancel) {
+  try {
+    const auto left = models_.get(bout.spec.left_id);
+    const auto right = models_.get(bout.spec.right_id);
+    cancellable_recorder recorder(cancel);
+    const auto result = play(bout.spec, *left, *right, &recorder);
+    const auto hash = hash_hex(result.trajectory_hash);
+    if (hash != bout.result->trajectory_hash) {
+      spdlog::error("bout {}: replay hash {} differs from the stored {}", bout.id, hash,
+                    bout.result->trajectory_hash);
+      return answer(bout.id, {nullptr, replay_failure::mismatch,
+                              "bout " + std::to_string(bout.id) + " played again to trajectory hash " +
+                                  hash + ", not the stored " + bout.result->trajectory_hash});
+    }
+    auto bytes = std::make_shared<const std::vector<std::uint8_t>>(recorder.bytes());
+    cache_.insert(bout.id, bytes);
+    answer(bout.id, {std::move(bytes), std::nullopt, {}});
+  } catch (const replay_cancelled&) {
+    answer(bout.id, {nullptr, replay_failure::stopping, "the server is stopping"});
+  } catch (const std::exception& e) {
+    answer(bout.id, {nullptr, replay_failure::error, e.what()});
+  }
 }
 
 }  // namespace soda::server::bouts

@@ -1,16 +1,30 @@
 // GET /api/bouts/{id}/replay: a replay is not stored but played again from the
-// bout's row (models, rule set, settings) on a worker, recorded, and checked
-// against the stored trajectory hash. A different hash is an error, never a
-// silently different replay. Recent replays are served from the cache.
+// bout's row (models, rule set, settings) on a replay thread, recorded, and
+// checked against the stored trajectory hash. A different hash is an error,
+// never a silently different replay. Recent replays are served from the cache.
+//
+// Work budget: one computation per bout at a time. Every request for a bout
+// whose replay is being computed (or waits in the queue) joins that one and is
+// answered with the same bytes, so N viewers of a bout cost one replay, not N.
+// Distinct bouts wait in the replay queue (replay_queue), whose bound makes a
+// flood a 503 `busy` rather than a backlog; a stop answers 503 `stopping`.
+//
+// Memory: a replay is at most the size a limit-sized bout records (about
+// 93 MB for two limit-sized models over 600 s; docs/server.md), the cache
+// holds at least one such replay (config: at least 128 MiB), and each answer
+// shares the cached bytes instead of copying them.
 #pragma once
 
 #include <functional>
+#include <map>
+#include <mutex>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "bouts/model_cache.hpp"
 #include "bouts/replay_cache.hpp"
-#include "bouts/worker_pool.hpp"
+#include "bouts/replay_queue.hpp"
 #include "storage/store.hpp"
 
 namespace soda::server::bouts {
@@ -21,6 +35,8 @@ enum class replay_failure {
   engine_changed,  // played by another engine version
   mismatch,        // the replay's hash differs from the stored one
   error,           // the models no longer load, or the engine threw
+  busy,            // the replay queue is full: try again later
+  stopping,        // the server is stopping
 };
 
 struct replay_outcome {
@@ -31,19 +47,28 @@ struct replay_outcome {
 
 class replay_service {
  public:
-  replay_service(storage::store& store, model_cache& models, worker_pool& pool,
+  replay_service(storage::store& store, model_cache& models, replay_queue& queue,
                  replay_cache& cache)
-      : store_(store), models_(models), pool_(pool), cache_(cache) {}
+      : store_(store), models_(models), queue_(queue), cache_(cache) {}
 
-  // Calls `done` exactly once: inline when the answer needs no bout, else from
-  // a worker thread.
+  // Calls `done` exactly once: inline when the answer needs no replay thread
+  // (cached, refused), else from a replay thread or the stopping thread.
   void fetch(storage::row_id bout, std::function<void(replay_outcome)> done);
+  // Bouts whose replay is being computed or queued (for tests and metrics).
+  int in_flight() const;
 
  private:
+  using waiter = std::function<void(replay_outcome)>;
+  void compute(const storage::bout_record& bout, const std::atomic<bool>& cancel);
+  // Hands `out` to every request waiting for the bout, and forgets them.
+  void answer(storage::row_id id, const replay_outcome& out);
+
   storage::store& store_;
   model_cache& models_;
-  worker_pool& pool_;
+  replay_queue& queue_;
   replay_cache& cache_;
+  mutable std::mutex mutex_;
+  std::map<storage::row_id, std::vector<waiter>> waiting_;
 };
 
 }  // namespace soda::server::bouts

@@ -10,31 +10,34 @@ using verb = beast_http::verb;
 struct route_spec {
   verb method;
   const char* pattern;
+  route_cost cost = route_cost::cheap;  // which per-address limit applies (edge_limits)
 };
+
+constexpr auto costly = route_cost::costly;
 
 // The one list of routes; docs/openapi.yaml must describe exactly these
 // (tests/openapi_test.cpp checks).
 constexpr route_spec route_table[] = {
     {verb::get, "/healthz"},
     {verb::get, "/metrics"},
-    {verb::post, "/api/accounts"},
+    {verb::post, "/api/accounts", route_cost::account},
     {verb::get, "/api/accounts/me"},
-    {verb::post, "/api/models"},
+    {verb::post, "/api/models", costly},
     {verb::get, "/api/models"},
     {verb::get, "/api/models/{id}"},
     {verb::get, "/api/models/{id}/xml"},
     {verb::post, "/api/models/{id}/retire"},
     {verb::get, "/api/ladder"},
-    {verb::post, "/api/bouts"},
+    {verb::post, "/api/bouts", costly},
     {verb::get, "/api/bouts"},
     {verb::get, "/api/bouts/{id}"},
-    {verb::get, "/api/bouts/{id}/replay"},
-    {verb::get, "/api/bouts/{id}/live"},
-    {verb::get, "/api/tv"},
-    {verb::post, "/api/leagues"},
+    {verb::get, "/api/bouts/{id}/replay", costly},
+    {verb::get, "/api/bouts/{id}/live", costly},
+    {verb::get, "/api/tv", costly},
+    {verb::post, "/api/leagues", costly},
     {verb::get, "/api/leagues"},
     {verb::get, "/api/leagues/{id}"},
-    {verb::post, "/api/leagues/{id}/entries"},
+    {verb::post, "/api/leagues/{id}/entries", costly},
 };
 
 }  // namespace
@@ -45,6 +48,10 @@ std::vector<std::string> api::route_names() {
     out.push_back(std::string(beast_http::to_string(r.method)) + " " + r.pattern);
   }
   return out;
+}
+
+route_cost api::cost_of(std::size_t route) {
+  return route < std::size(route_table) ? route_table[route].cost : route_cost::cheap;
 }
 
 api::api(services s) : s_(s) { add_routes(); }
@@ -88,7 +95,10 @@ std::optional<identity> api::authenticate(const request& req) const {
   const auto header = std::string_view(req[beast_http::field::authorization]);
   constexpr std::string_view scheme = "Bearer ";
   if (!header.starts_with(scheme)) return std::nullopt;
-  const auto token = header.substr(scheme.size());
+  return authenticate_token(header.substr(scheme.size()));
+}
+
+std::optional<identity> api::authenticate_token(std::string_view token) const {
   if (token.empty()) return std::nullopt;
   identity who;
   if (!s_.settings.admin_token.empty() && constant_time_equal(token, s_.settings.admin_token)) {

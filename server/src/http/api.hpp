@@ -12,6 +12,7 @@
 #include "bouts/replay_service.hpp"
 #include "bouts/worker_pool.hpp"
 #include "config.hpp"
+#include "http/edge_limits.hpp"
 #include "http/router.hpp"
 #include "http/websocket_session.hpp"
 #include "ladder/ladder_cache.hpp"
@@ -42,6 +43,8 @@ class api {
   explicit api(services s);
   // The route table only; `metrics` needs the names before an api exists.
   static std::vector<std::string> route_names();
+  // The per-address limit a route (by index in route_names) is under.
+  static route_cost cost_of(std::size_t route);
 
   const router& routes() const { return router_; }
   // Dispatches: unknown paths get 404, known paths with another method 405.
@@ -55,6 +58,7 @@ class api {
  private:
   void add_routes();
   std::optional<identity> authenticate(const request& req) const;
+  std::optional<identity> authenticate_token(std::string_view token) const;
 
   // api_accounts.cpp
   void create_account(const request&, const route_match&, responder) const;

@@ -1,6 +1,7 @@
 // Bouts on request, bout status and lists, replays.
 #include "http/api.hpp"
 #include "http/request_parsing.hpp"
+#include "http/shared_body.hpp"
 #include "json_views.hpp"
 #include "soda/bout.hpp"
 #include "soda/ruleset.hpp"
@@ -77,8 +78,8 @@ void api::create_bout(const request& req, const route_match&, responder respond)
     if (!it->is_boolean()) return respond(bad_field(req, "live", "live must be true or false"));
     spec.live = it->get<bool>();
   }
-  if (who->account &&
-      s_.store.queued_challenges(who->account->id) >= s_.settings.max_queued_challenges) {
+  const auto id = s_.store.enqueue_challenge(spec, s_.settings.max_queued_challenges);
+  if (!id) {
     auto res = error_response(req, status::too_many_requests, "rate_limited",
                               "this account already has " +
                                   std::to_string(s_.settings.max_queued_challenges) +
@@ -86,11 +87,10 @@ void api::create_bout(const request& req, const route_match&, responder respond)
     res.set(beast_http::field::retry_after, "10");
     return respond(make_reply(req, std::move(res)));
   }
-  const auto id = s_.store.enqueue_bout(spec, storage::priority_challenge);
   s_.pool.wake();
-  const auto url = "/api/bouts/" + std::to_string(id);
+  const auto url = "/api/bouts/" + std::to_string(*id);
   auto res = json_response(req, status::accepted,
-                           nlohmann::json{{"id", id}, {"status", "queued"}, {"url", url}}.dump());
+                           nlohmann::json{{"id", *id}, {"status", "queued"}, {"url", url}}.dump());
   res.set(beast_http::field::location, url);
   respond(make_reply(req, std::move(res)));
 }
@@ -152,15 +152,23 @@ void api::get_replay(const request& req, const route_match& m, responder respond
                                      out.message));
         case f::error:
           return respond(error_reply(shape, status::internal_server_error, "internal", out.message));
+        case f::busy:
+        case f::stopping: {
+          const bool busy = *out.failure == f::busy;
+          auto res = error_response(shape, status::service_unavailable, busy ? "busy" : "stopping",
+                                    out.message);
+          res.set(beast_http::field::retry_after, busy ? "5" : "30");
+          return respond(make_reply(shape, std::move(res)));
+        }
       }
     }
-    beast_http::response<beast_http::vector_body<std::uint8_t>> res{status::ok, version};
+    beast_http::response<shared_bytes_body> res{status::ok, version};
     res.set(beast_http::field::content_type, "application/vnd.sodasumo.replay");
     res.set(beast_http::field::content_disposition,
             "attachment; filename=\"bout-" + std::to_string(id) + ".ssrp\"");
     res.set(beast_http::field::cache_control, "public, max-age=31536000, immutable");
     res.keep_alive(keep_alive);
-    res.body() = *out.bytes;
+    res.body() = std::move(out.bytes);  // shared with the cache, not copied
     res.prepare_payload();
     respond(make_reply(shape, std::move(res)));
   });

@@ -12,6 +12,31 @@ using status = beast_http::status;
 constexpr double min_speed = 0.25;
 constexpr double max_speed = 16;
 
+// A browser cannot set Authorization on a WebSocket, so the web client offers
+// its token as a second subprotocol, `sodasumo.bearer.<token>`, beside
+// `sodasumo`; the server answers with `sodasumo` only, so the token is never
+// echoed, and it stays out of URLs and access logs (unlike ?token=).
+constexpr std::string_view bearer_protocol = "sodasumo.bearer.";
+
+struct offered_protocols {
+  bool sodasumo = false;
+  std::string token;
+};
+
+offered_protocols parse_protocols(std::string_view header) {
+  offered_protocols out;
+  while (!header.empty()) {
+    const auto comma = header.find(',');
+    auto item = header.substr(0, comma);
+    header = comma == std::string_view::npos ? std::string_view() : header.substr(comma + 1);
+    while (!item.empty() && (item.front() == ' ' || item.front() == '\t')) item.remove_prefix(1);
+    while (!item.empty() && (item.back() == ' ' || item.back() == '\t')) item.remove_suffix(1);
+    if (item == "sodasumo") out.sodasumo = true;
+    if (item.starts_with(bearer_protocol)) out.token = std::string(item.substr(bearer_protocol.size()));
+  }
+  return out;
+}
+
 }  // namespace
 
 std::variant<watch_target, reply> api::websocket_target(const request& req,
@@ -27,12 +52,20 @@ std::variant<watch_target, reply> api::websocket_target(const request& req,
   watch_target t;
   if (m.found->pattern == "/api/tv") {
     t.tv = true;
+    t.answer_protocol = parse_protocols(req[beast_http::field::sec_websocket_protocol]).sodasumo;
   } else {
     const auto id = parse_id(m.params.at(0));
     if (!id || !s_.store.bout(*id)) {
       return error_reply(req, status::not_found, "not_found", "there is no bout " + m.params.at(0));
     }
     t.bout = *id;
+    const auto bout = s_.store.bout(*id);
+    const auto offered = parse_protocols(req[beast_http::field::sec_websocket_protocol]);
+    t.answer_protocol = offered.sodasumo;
+    std::optional<identity> who = authenticate(req);
+    if (!who && !offered.token.empty()) who = authenticate_token(offered.token);
+    t.may_turn_live = who && bout &&
+                      (who->admin || (who->account && bout->spec.requested_by == who->account->id));
     const auto query = parse_query(m.query);
     if (!query) {
       return error_reply(req, status::bad_request, "bad_parameter", query.error().message,

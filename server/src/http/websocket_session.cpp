@@ -54,9 +54,12 @@ void websocket_session::do_accept(request req) {
   t.idle_timeout = limits_.idle_timeout;
   t.keep_alive_pings = true;
   ws_.set_option(t);
-  ws_.set_option(websocket::stream_base::decorator([](websocket::response_type& res) {
-    res.set(beast_http::field::server, "sodasumo");
-  }));
+  ws_.set_option(websocket::stream_base::decorator(
+      [protocol = target_.answer_protocol](websocket::response_type& res) {
+        res.set(beast_http::field::server, "sodasumo");
+        // Never the token-bearing protocol a browser may also offer.
+        if (protocol) res.set(beast_http::field::sec_websocket_protocol, "sodasumo");
+      }));
   ws_.read_message_max(limits_.max_incoming);
   ws_.async_accept(req, beast::bind_front_handler(&websocket_session::on_accept, shared_from_this()));
 }
@@ -70,7 +73,7 @@ void websocket_session::on_accept(beast::error_code ec) {
   if (target_.tv) {
     live_.watch_tv(self);
   } else {
-    live_.watch_bout(target_.bout, target_.speed, self);
+    live_.watch_bout(target_.bout, target_.speed, self, target_.may_turn_live);
   }
   do_read();
 }

@@ -32,7 +32,10 @@ struct watch_target {
   bool tv = false;
   storage::row_id bout = 0;
   double speed = 1;
+  bool may_turn_live = false;  // the requester or the admin (docs/live.md)
+  bool answer_protocol = false;  // the client offered the `sodasumo` subprotocol
   live::live_service::viewer_ticket ticket;  // held for the session's life
+  std::shared_ptr<const void> connection;    // the connection limiter's ticket
 };
 
 struct queue_limits {

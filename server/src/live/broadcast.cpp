@@ -13,6 +13,11 @@ using clock = std::chrono::steady_clock;
 
 broadcast::broadcast(net::any_io_executor ex, broadcast_info info, frame_tape tape,
                      std::function<void()> on_last_frame)
+    : broadcast(std::move(ex), std::move(info), std::make_shared<const frame_tape>(std::move(tape)),
+                std::move(on_last_frame)) {}
+
+broadcast::broadcast(net::any_io_executor ex, broadcast_info info,
+                     std::shared_ptr<const frame_tape> tape, std::function<void()> on_last_frame)
     : strand_(net::make_strand(ex)),
       timer_(strand_),
       info_(std::move(info)),
@@ -25,16 +30,33 @@ void broadcast::start() {
   net::dispatch(strand_, [self = shared_from_this()] {
     self->started_ = clock::now();
     self->released_ = 0;
-    for (auto& g : self->groups_) g->send({self->tape_.header(), message_role::header, 0, nullptr});
+    for (auto& g : self->groups_) g->send({self->tape_->header(), message_role::header, 0, nullptr});
     self->tick();
   });
 }
 
 void broadcast::attach(std::shared_ptr<viewer> v, std::string channel) {
+  try_attach(std::move(v), std::move(channel));
+}
+
+bool broadcast::try_attach(std::shared_ptr<viewer> v, std::string channel) {
+  {
+    std::scoped_lock lock(accept_mutex_);
+    if (!accepting_) return false;
+    ++attaching_;
+  }
   net::dispatch(strand_, [self = shared_from_this(), v = std::move(v), channel = std::move(channel)] {
-    if (self->over_) return;
-    self->group_of(*v).join(v, self->catch_up(channel));
+    // Counted before attaching_ drops, so tick() never sees neither.
+    if (!self->over_) self->group_of(*v).join(v, self->catch_up(channel));
+    std::scoped_lock lock(self->accept_mutex_);
+    --self->attaching_;
   });
+  return true;
+}
+
+void broadcast::end_accepting() {
+  std::scoped_lock lock(accept_mutex_);
+  accepting_ = false;
 }
 
 viewer_group& broadcast::group_of(const viewer& v) {
@@ -54,16 +76,16 @@ std::vector<outgoing> broadcast::catch_up(const std::string& channel) const {
   if (!channel.empty()) hello["channel"] = channel;
   std::vector<outgoing> out{control_message(hello.dump())};
   if (released_ < 0) return out;  // the header goes out at start()
-  out.push_back({tape_.header(), message_role::header, 0, nullptr});
+  out.push_back({tape_->header(), message_role::header, 0, nullptr});
   if (released_ == 0) return out;
-  const int key = tape_.keyframe_at_or_before(released_);
+  const int key = tape_->keyframe_at_or_before(released_);
   int from = 1;
   if (key > 0) {
-    out.push_back({tape_.record(key).bytes, message_role::keyframe, key, nullptr});
+    out.push_back({tape_->record(key).bytes, message_role::keyframe, key, nullptr});
     from = key + 1;
   }
   for (int f = from; f <= released_; ++f) {
-    const auto& r = tape_.record(f);
+    const auto& r = tape_->record(f);
     out.push_back({r.bytes, r.keyframe ? message_role::keyframe : message_role::delta, f, nullptr});
   }
   return out;
@@ -71,10 +93,21 @@ std::vector<outgoing> broadcast::catch_up(const std::string& channel) const {
 
 void broadcast::tick() {
   if (over_) return;
+  if (!on_last_frame_ && released_ > 0 && viewer_count_->load(std::memory_order_relaxed) == 0) {
+    // A replay nobody watches any more (the groups count the viewers that
+    // left as they send them a frame): stop unless one is attaching now.
+    std::scoped_lock lock(accept_mutex_);
+    if (attaching_ == 0) {
+      accepting_ = false;
+      over_ = true;
+      groups_.clear();
+      return;
+    }
+  }
   const auto elapsed = clock::now() - started_;
-  const auto due = std::min<long long>(tape_.frames(), elapsed / period_);
+  const auto due = std::min<long long>(tape_->frames(), elapsed / period_);
   while (released_ < due) send_frame(++released_);
-  if (released_ == tape_.frames()) {
+  if (released_ == tape_->frames()) {
     if (!last_frame_reported_) {
       last_frame_reported_ = true;
       if (on_last_frame_) {
@@ -92,7 +125,7 @@ void broadcast::tick() {
 }
 
 void broadcast::send_frame(int f) {
-  const auto& r = tape_.record(f);
+  const auto& r = tape_->record(f);
   const outgoing m{r.bytes, r.keyframe ? message_role::keyframe : message_role::delta, f, nullptr};
   for (auto& g : groups_) g->send(m);
 }
@@ -105,9 +138,10 @@ void broadcast::complete(nlohmann::json final_bout, std::function<void()> after)
       return;
     }
     self->over_ = true;
+    self->end_accepting();
     self->timer_.cancel();
-    const outgoing trailer{self->tape_.trailer(), message_role::trailer, self->tape_.frames(),
-                           self->tape_.final_keyframe()};
+    const outgoing trailer{self->tape_->trailer(), message_role::trailer, self->tape_->frames(),
+                           self->tape_->final_keyframe()};
     const auto result = control_message(nlohmann::json{{"type", "result"}, {"bout", final_bout}}.dump());
     for (auto& g : self->groups_) g->finish({trailer, result});
     self->groups_.clear();
@@ -119,6 +153,7 @@ void broadcast::abort(int code, std::string reason) {
   net::dispatch(strand_, [self = shared_from_this(), code, reason = std::move(reason)] {
     if (self->over_) return;
     self->over_ = true;
+    self->end_accepting();
     self->timer_.cancel();
     for (auto& g : self->groups_) g->close(code, reason);
     self->groups_.clear();

@@ -10,14 +10,18 @@
 // itself with `info.bout`.
 // The viewers are kept in groups by the strand they run on (viewer_group):
 // a frame is posted once per group, not once per viewer.
-// All state below is touched only on the strand; viewers() and the
-// constants may be read from any thread.
+// A replay (no `on_last_frame`) stops as soon as it has no viewers: nobody
+// is owed its result. Its tape is shared (a finished bout's viewers at any
+// speed share one tape; live_service), so a stopped replay frees only itself.
+// All state below is touched only on the strand, except what accept_mutex_
+// guards; viewers() and the constants may be read from any thread.
 #pragma once
 
 #include <atomic>
 #include <chrono>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -46,11 +50,16 @@ class broadcast : public std::enable_shared_from_this<broadcast> {
  public:
   broadcast(boost::asio::any_io_executor ex, broadcast_info info, frame_tape tape,
             std::function<void()> on_last_frame);
+  broadcast(boost::asio::any_io_executor ex, broadcast_info info,
+            std::shared_ptr<const frame_tape> tape, std::function<void()> on_last_frame);
 
   void start();
   // From any thread. A viewer who joins after frame 0 gets the latest
   // keyframe and the deltas since, then goes on live.
   void attach(std::shared_ptr<viewer> v, std::string channel = {});
+  // As attach, unless the broadcast is over (ended, or a replay that stopped
+  // for want of viewers): then false, and the caller starts another.
+  bool try_attach(std::shared_ptr<viewer> v, std::string channel = {});
   // The result is stored: the trailer and `result` go out, then bout_over(),
   // then `after` runs (on the strand, once they are posted to every group,
   // so whatever `after` leads to reaches a viewer behind them).
@@ -61,18 +70,21 @@ class broadcast : public std::enable_shared_from_this<broadcast> {
   const broadcast_info& info() const { return info_; }
   int viewers() const { return viewer_count_->load(std::memory_order_relaxed); }
   std::chrono::steady_clock::time_point started() const { return started_; }
-  int frames() const { return tape_.frames(); }
+  int frames() const { return tape_->frames(); }
+  const std::shared_ptr<const frame_tape>& tape() const { return tape_; }
 
  private:
   void tick();
   void send_frame(int f);
   std::vector<outgoing> catch_up(const std::string& channel) const;
   viewer_group& group_of(const viewer& v);
+  // On the strand: the broadcast is over; no viewer may attach any more.
+  void end_accepting();
 
   boost::asio::strand<boost::asio::any_io_executor> strand_;
   boost::asio::steady_timer timer_;
   broadcast_info info_;
-  frame_tape tape_;
+  std::shared_ptr<const frame_tape> tape_;
   std::function<void()> on_last_frame_;
   std::chrono::steady_clock::duration period_;
   std::chrono::steady_clock::time_point started_;
@@ -81,6 +93,9 @@ class broadcast : public std::enable_shared_from_this<broadcast> {
   bool over_ = false;
   std::vector<std::shared_ptr<viewer_group>> groups_;
   std::shared_ptr<std::atomic<int>> viewer_count_ = std::make_shared<std::atomic<int>>(0);
+  std::mutex accept_mutex_;
+  bool accepting_ = true;  // accept_mutex_
+  int attaching_ = 0;      // accept_mutex_: attached, not yet counted on the strand
 };
 
 }  // namespace soda::server::live

@@ -149,11 +149,12 @@ void live_service::await(storage::row_id id, std::shared_ptr<viewer> v, std::str
   waiting_.emplace(id, std::make_pair(std::weak_ptr<viewer>(v), std::move(channel)));
 }
 
-void live_service::watch_bout(storage::row_id id, double speed, std::shared_ptr<viewer> v) {
+void live_service::watch_bout(storage::row_id id, double speed, std::shared_ptr<viewer> v,
+                              bool may_turn_live) {
   // Register first, read the state second: see the header comment.
   await(id, v, {});
   auto b = store_.bout(id);
-  if (b && b->status == "queued" && !b->spec.live) {
+  if (b && b->status == "queued" && !b->spec.live && may_turn_live) {
     if (!store_.mark_live(id)) b = store_.bout(id);  // claimed meanwhile: read again
   }
   if (!b) return;
@@ -185,24 +186,58 @@ void live_service::watch_bout(storage::row_id id, double speed, std::shared_ptr<
   tell_failed(*v, *b);
 }
 
+std::shared_ptr<broadcast> live_service::start_replay_locked(
+    const storage::bout_record& b, double speed, std::shared_ptr<const frame_tape> tape) {
+  broadcast_info info{b.id, b.spec.kind == "league", 0, bout_json(b), "replay", speed};
+  // No last-frame step: the result is known, so it completes itself.
+  auto cast = std::make_shared<broadcast>(ioc_.get_executor(), std::move(info), tape, nullptr);
+  std::erase_if(replays_running_, [](const auto& e) { return e.second.expired(); });
+  std::erase_if(replay_tapes_, [](const auto& e) { return e.second.expired(); });
+  replays_running_[{b.id, speed}] = cast;
+  replay_tapes_[b.id] = std::move(tape);
+  return cast;
+}
+
+bool live_service::join_replay_locked(const storage::bout_record& b, double speed,
+                                      const std::shared_ptr<viewer>& v) {
+  if (auto it = replays_running_.find({b.id, speed}); it != replays_running_.end()) {
+    if (auto cast = it->second.lock(); cast && cast->try_attach(v)) return true;
+  }
+  auto it = replay_tapes_.find(b.id);
+  if (it == replay_tapes_.end()) return false;
+  auto tape = it->second.lock();
+  if (!tape) return false;
+  auto cast = start_replay_locked(b, speed, std::move(tape));
+  cast->attach(v);
+  cast->start();
+  return true;
+}
+
 void live_service::play_replay(const storage::bout_record& b, double speed,
                                std::shared_ptr<viewer> v) {
-  auto final_bout = bout_json(b);
-  auto& ex = ioc_;
-  replays_.fetch(b.id, [&ex, b, speed, v, final_bout](bouts::replay_outcome out) {
+  {
+    std::scoped_lock lock(mutex_);
+    if (join_replay_locked(b, speed, v)) return;
+  }
+  replays_.fetch(b.id, [this, b, speed, v](bouts::replay_outcome out) {
     if (out.failure) {
       v->deliver(control_message(error_json("replay_unavailable", out.message).dump()));
       return v->close(1011, "replay unavailable");
+    }
+    {
+      // Another viewer's fetch may have built the tape meanwhile.
+      std::scoped_lock lock(mutex_);
+      if (join_replay_locked(b, speed, v)) return;
     }
     auto tape = frame_tape::from_replay_file(*out.bytes);
     if (!tape) {
       v->deliver(control_message(error_json("replay_unavailable", tape.error()).dump()));
       return v->close(1011, "replay unavailable");
     }
-    broadcast_info info{b.id, b.spec.kind == "league", 0, final_bout, "replay", speed};
-    // No last-frame step: the result is known, so it completes itself.
-    auto cast = std::make_shared<broadcast>(ex.get_executor(), std::move(info), std::move(*tape),
-                                            nullptr);
+    auto shared = std::make_shared<const frame_tape>(std::move(*tape));
+    std::scoped_lock lock(mutex_);
+    if (join_replay_locked(b, speed, v)) return;
+    auto cast = start_replay_locked(b, speed, std::move(shared));
     cast->attach(v);
     cast->start();
   });

@@ -7,6 +7,16 @@
 // registered before the bout's state is read, and start()/on_stored() take
 // waiters under the same mutex, so a viewer is never left waiting for a
 // bout that started or finished in between.
+//
+// Who may turn a queued bout live: only its requester and the TV
+// (watch_bout's `may_turn_live`; the api decides). Anyone else waits for the
+// bout as it is played and gets it as a replay, so anonymous viewers cannot
+// add broadcasts (each holds a worker's result back for the bout's length).
+//
+// Viewers of a finished bout share: one replay broadcast per (bout, speed)
+// that late joiners attach to at the latest keyframe, and one tape per bout
+// for all of them, whatever their speeds. A replay broadcast stops when its
+// last viewer leaves, and its tape goes with the last broadcast using it.
 #pragma once
 
 #include <atomic>
@@ -52,8 +62,10 @@ class live_service : public bouts::broadcaster {
   // with the io_context, which is destroyed after it).
   using viewer_ticket = std::shared_ptr<const void>;
   std::optional<viewer_ticket> admit();
-  // The bout must exist. `speed` applies to a finished bout.
-  void watch_bout(storage::row_id id, double speed, std::shared_ptr<viewer> v);
+  // The bout must exist. `speed` applies to a finished bout. A queued bout
+  // is turned live only when `may_turn_live`; else the viewer waits.
+  void watch_bout(storage::row_id id, double speed, std::shared_ptr<viewer> v,
+                  bool may_turn_live);
   void watch_tv(std::shared_ptr<viewer> v) { tv_.add(std::move(v)); }
   // The strand a new viewer runs on: viewers share a few strands in turn, so
   // that a broadcast posts a frame once per strand (viewer_group).
@@ -72,6 +84,12 @@ class live_service : public bouts::broadcaster {
   // Attaches `v` to the bout's broadcast if it has one; else leaves it waiting.
   void await(storage::row_id id, std::shared_ptr<viewer> v, std::string channel);
   void play_replay(const storage::bout_record& b, double speed, std::shared_ptr<viewer> v);
+  // Under mutex_: attaches `v` to a running replay of the bout at `speed`,
+  // or starts one on a tape that is still alive. False when neither exists.
+  bool join_replay_locked(const storage::bout_record& b, double speed,
+                          const std::shared_ptr<viewer>& v);
+  std::shared_ptr<broadcast> start_replay_locked(const storage::bout_record& b, double speed,
+                                                 std::shared_ptr<const frame_tape> tape);
   std::vector<std::pair<std::shared_ptr<viewer>, std::string>> take_waiters(storage::row_id id);
   double interest(const storage::bout_record& b);
 
@@ -84,6 +102,8 @@ class live_service : public bouts::broadcaster {
   std::map<storage::row_id, std::shared_ptr<broadcast>> live_;
   std::map<storage::row_id, std::function<void()>> finishers_;
   std::multimap<storage::row_id, std::pair<std::weak_ptr<viewer>, std::string>> waiting_;
+  std::map<std::pair<storage::row_id, double>, std::weak_ptr<broadcast>> replays_running_;
+  std::map<storage::row_id, std::weak_ptr<const frame_tape>> replay_tapes_;
   bool stopped_ = false;
   std::shared_ptr<std::atomic<int>> viewers_ = std::make_shared<std::atomic<int>>(0);
   // More strands than IO threads, so that the viewers of a big bout spread

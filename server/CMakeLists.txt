@@ -21,6 +21,7 @@ configure_file(src/storage/migrations.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/migrat
 add_library(sodasumo_server_lib STATIC
   "${CMAKE_CURRENT_BINARY_DIR}/migrations.cpp"
   src/app.cpp
+  src/fd_limit.cpp
   src/config.cpp
   src/json_views.cpp
   src/metrics.cpp
@@ -29,6 +30,7 @@ add_library(sodasumo_server_lib STATIC
   src/storage/database.cpp
   src/storage/store.cpp
   src/storage/store_leagues.cpp
+  src/storage/store_budgets.cpp
   src/ladder/matchmaker.cpp
   src/ladder/ladder_cache.cpp
   src/leagues/round_robin.cpp
@@ -39,6 +41,7 @@ add_library(sodasumo_server_lib STATIC
   src/bouts/bout_runner.cpp
   src/bouts/worker_pool.cpp
   src/bouts/replay_cache.cpp
+  src/bouts/replay_queue.cpp
   src/bouts/replay_service.cpp
   src/http/response.cpp
   src/http/router.cpp
@@ -58,6 +61,9 @@ add_library(sodasumo_server_lib STATIC
   src/live/live_service.cpp
   src/http/http_session.cpp
   src/http/listener.cpp
+  src/http/rate_limiter.cpp
+  src/http/connection_limiter.cpp
+  src/http/edge_limits.cpp
 )
 target_include_directories(sodasumo_server_lib PUBLIC src)
 target_link_libraries(sodasumo_server_lib

@@ -39,8 +39,24 @@ net::ip::tcp::endpoint parse_listen_address(const std::string& text) {
   return {address, static_cast<unsigned short>(port)};
 }
 
+namespace {
+
+http::edge_settings edge_settings_for(const config& c, const file_limit& files) {
+  http::edge_settings e;
+  e.accounts_per_hour = c.accounts_per_hour;
+  e.costly_per_minute = c.costly_per_minute;
+  e.rate_table_size = c.rate_table_size;
+  e.max_connections = connection_cap(files, c.max_connections);
+  e.max_connections_per_address = c.max_connections_per_address;
+  if (!c.trusted_proxy.empty()) e.trusted_proxy = net::ip::make_address(c.trusted_proxy);
+  return e;
+}
+
+}  // namespace
+
 app::app(config c)
     : config_(std::move(c)),
+      files_(raise_file_limit()),
       store_(config_.database, config_.ladder_settings),
       metrics_(http::api::route_names()),
       ladder_(store_),
@@ -54,13 +70,27 @@ app::app(config c)
             }),
       leagues_(store_, [this] { pool_.wake(); }),
       replay_cache_(config_.replay_cache_bytes),
-      replays_(store_, models_, pool_, replay_cache_),
+      replay_queue_({config_.replay_workers, config_.replay_queue, 10}),
+      replays_(store_, models_, replay_queue_, replay_cache_),
       ioc_(config_.resolved_io_threads()),
       live_(ioc_, store_, replays_, metrics_, {config_.max_live_bouts, config_.max_viewers}),
       api_({config_, store_, ladder_, pool_, replays_, metrics_, live_}),
+      edge_(edge_settings_for(config_, files_)),
       signals_(ioc_),
       stop_timer_(ioc_) {
   pool_.set_broadcaster(&live_);
+  store_.set_synchronous_full(config_.synchronous_full);
+  if (config_.admin_token_from_argv) {
+    spdlog::warn("the admin token was given with --admin-token, which any local user can read in "
+                 "ps; use --admin-token-file or SODASUMO_ADMIN_TOKEN");
+  }
+  spdlog::info("open files: soft limit {} (was {}), hard limit {}; at most {} connections, {} per address",
+               files_.now, files_.before, files_.hard < 0 ? std::string("unlimited") : std::to_string(files_.hard),
+               connection_cap(files_, config_.max_connections), config_.max_connections_per_address);
+  for (const auto id : store_.fail_crashed_bouts(config_.max_bout_attempts)) {
+    spdlog::error("bout {} crashed the server {} times: failed, not requeued", id,
+                  config_.max_bout_attempts);
+  }
   if (const int n = store_.requeue_running(); n > 0) {
     spdlog::info("{} bouts left running by the last process are back in the queue", n);
   }
@@ -69,7 +99,7 @@ app::app(config c)
                               config_.request_timeout};
   try {
     listener_ = std::make_shared<http::listener>(ioc_, parse_listen_address(config_.listen), api_,
-                                                 metrics_, limits);
+                                                 metrics_, limits, edge_);
   } catch (const boost::system::system_error& e) {
     throw std::runtime_error("cannot listen on " + config_.listen + ": " + e.code().message());
   }
@@ -83,6 +113,7 @@ app::~app() {
   stop();
   if (stopper_.joinable()) stopper_.join();
   leagues_.stop();
+  replay_queue_.stop();
   pool_.stop();
 }
 
@@ -129,6 +160,7 @@ int app::run(bool handle_signals) {
   }
   use_vector_kernels(config_.vector_kernels);  // before any bout starts
   pool_.start();
+  replay_queue_.start();
   leagues_.start();
   listener_->run();
   spdlog::info("sodasumo-server listening on {}:{} ({} workers, {} IO threads, {} ladder, {} kernels)",
@@ -156,6 +188,8 @@ void app::stop() {
       // Broadcasts store their results now; workers that finish a live bout
       // after this store it straight away.
       live_.stop();
+      // Queued replays are answered 503 now rather than computed first.
+      replay_queue_.stop();
       pool_.stop();
       // A moment for viewers' close frames to go out before the IO threads end.
       net::post(ioc_, [this] {

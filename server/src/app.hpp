@@ -5,6 +5,8 @@
 // Shutdown: stop accepting, stop the league scheduler (so no league bouts are
 // queued for stopping workers), let each worker finish the bout in its hands
 // (or a later start puts it back in the queue), then stop the IO threads. Exit 0.
+// Queued replays are not waited for: they are answered 503 `stopping`, and a
+// replay being computed is cancelled at its next frame.
 #pragma once
 
 #include <memory>
@@ -17,10 +19,13 @@
 
 #include "bouts/model_cache.hpp"
 #include "bouts/replay_cache.hpp"
+#include "bouts/replay_queue.hpp"
 #include "bouts/replay_service.hpp"
 #include "bouts/worker_pool.hpp"
 #include "config.hpp"
+#include "fd_limit.hpp"
 #include "http/api.hpp"
+#include "http/edge_limits.hpp"
 #include "http/listener.hpp"
 #include "ladder/ladder_cache.hpp"
 #include "leagues/league_scheduler.hpp"
@@ -52,6 +57,7 @@ class app {
   void shutdown();
 
   config config_;
+  file_limit files_;  // raised before anything opens a file
   storage::store store_;
   metrics metrics_;
   ladder::ladder_cache ladder_;
@@ -59,10 +65,12 @@ class app {
   bouts::worker_pool pool_;
   leagues::league_scheduler leagues_;
   bouts::replay_cache replay_cache_;
+  bouts::replay_queue replay_queue_;
   bouts::replay_service replays_;
   boost::asio::io_context ioc_;
   live::live_service live_;
   http::api api_;
+  http::edge_limits edge_;
   std::shared_ptr<http::listener> listener_;
   boost::asio::signal_set signals_;
   boost::asio::steady_timer stop_timer_;

@@ -1,10 +1,13 @@
 #include "config.hpp"
 
 #include <algorithm>
+#include <cstring>
+#include <fstream>
 #include <iostream>
 #include <thread>
 
 #include <CLI/CLI.hpp>
+#include <boost/asio/ip/address.hpp>
 
 #include "soda/bout.hpp"
 #include "soda/ruleset.hpp"
@@ -45,8 +48,14 @@ std::optional<config> parse_config(int argc, const char* const* argv, int& exit_
       ->envname("SODASUMO_LOG_LEVEL")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}))
       ->capture_default_str();
-  app.add_option("--admin-token", c.admin_token, "Token that may retire any model")
+  app.add_option("--admin-token", c.admin_token,
+                 "Token that may retire any model (visible in ps: prefer the file or the variable)")
       ->envname("SODASUMO_ADMIN_TOKEN");
+  std::string admin_token_file;
+  app.add_option("--admin-token-file", admin_token_file,
+                 "File whose first line is the admin token")
+      ->envname("SODASUMO_ADMIN_TOKEN_FILE")
+      ->check(CLI::ExistingFile);
   app.add_option("--seed-models", c.seed_models,
                  "Folder of .xml models the house account uploads on start (skips duplicates)")
       ->envname("SODASUMO_SEED_MODELS");
@@ -102,6 +111,60 @@ std::optional<config> parse_config(int argc, const char* const* argv, int& exit_
       ->envname("SODASUMO_REQUEST_TIMEOUT")
       ->check(CLI::Range(1, 3600))
       ->capture_default_str();
+  int replay_cache_mb = 256;
+  app.add_option("--replay-cache-mb", replay_cache_mb,
+                 "MiB of recent replays kept (at least 128: one limit-sized replay fits)")
+      ->envname("SODASUMO_REPLAY_CACHE_MB")
+      ->check(CLI::Range(128, 1 << 20))
+      ->capture_default_str();
+  app.add_option("--replay-workers", c.replay_workers,
+                 "Replay threads, at a lower OS priority than the bout workers")
+      ->envname("SODASUMO_REPLAY_WORKERS")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  app.add_option("--replay-queue", c.replay_queue,
+                 "Distinct replays that may wait; beyond that, 503 busy with Retry-After")
+      ->envname("SODASUMO_REPLAY_QUEUE")
+      ->check(CLI::Range(1, 10000))
+      ->capture_default_str();
+  app.add_option("--max-bout-attempts", c.max_bout_attempts,
+                 "Times a bout may be claimed by processes that crashed before it is failed")
+      ->envname("SODASUMO_MAX_BOUT_ATTEMPTS")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  std::string synchronous = "normal";
+  app.add_option("--synchronous", synchronous,
+                 "SQLite synchronous mode: normal (may lose the last commits on power loss) or full")
+      ->envname("SODASUMO_SYNCHRONOUS")
+      ->check(CLI::IsMember({"normal", "full"}))
+      ->capture_default_str();
+  app.add_option("--max-connections", c.max_connections,
+                 "Open connections in total (0: the file limit less a reserve)")
+      ->envname("SODASUMO_MAX_CONNECTIONS")
+      ->check(CLI::Range(0, 10000000))
+      ->capture_default_str();
+  app.add_option("--max-connections-per-address", c.max_connections_per_address,
+                 "Open connections per client address")
+      ->envname("SODASUMO_MAX_CONNECTIONS_PER_ADDRESS")
+      ->check(CLI::Range(1, 10000000))
+      ->capture_default_str();
+  app.add_option("--accounts-per-hour", c.accounts_per_hour, "Accounts created per client address per hour")
+      ->envname("SODASUMO_ACCOUNTS_PER_HOUR")
+      ->check(CLI::Range(1, 10000000))
+      ->capture_default_str();
+  app.add_option("--costly-per-minute", c.costly_per_minute,
+                 "Uploads, challenges, replays, league writes and WebSocket upgrades per client address per minute")
+      ->envname("SODASUMO_COSTLY_PER_MINUTE")
+      ->check(CLI::Range(1, 10000000))
+      ->capture_default_str();
+  app.add_option("--rate-table-size", c.rate_table_size,
+                 "Client addresses each rate limit remembers (the least recent are forgotten)")
+      ->envname("SODASUMO_RATE_TABLE_SIZE")
+      ->check(CLI::Range(16, 10000000))
+      ->capture_default_str();
+  app.add_option("--trusted-proxy", c.trusted_proxy,
+                 "Address of a proxy whose X-Forwarded-For names the client")
+      ->envname("SODASUMO_TRUSTED_PROXY");
   std::string kernels = "widest";
   app.add_option("--vector-kernels", kernels,
                  "widest: AVX-512F where the CPU has it; baseline: SSE2 only (same results)")
@@ -120,6 +183,36 @@ std::optional<config> parse_config(int argc, const char* const* argv, int& exit_
     return std::nullopt;
   }
   if (!port_file.empty()) c.port_file = port_file;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--admin-token") == 0 || std::strncmp(argv[i], "--admin-token=", 14) == 0) {
+      c.admin_token_from_argv = true;
+    }
+  }
+  if (!admin_token_file.empty()) {
+    std::ifstream in(admin_token_file);
+    std::string line;
+    std::getline(in, line);
+    while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
+    if (line.empty()) {
+      std::cerr << "sodasumo-server: the admin token file " << admin_token_file
+                << " is empty or unreadable.\n";
+      exit_code = 2;
+      return std::nullopt;
+    }
+    c.admin_token = line;
+    c.admin_token_from_argv = false;
+  }
+  if (!c.trusted_proxy.empty()) {
+    boost::system::error_code ec;
+    boost::asio::ip::make_address(c.trusted_proxy, ec);
+    if (ec) {
+      std::cerr << "sodasumo-server: --trusted-proxy " << c.trusted_proxy << " is not an IP address.\n";
+      exit_code = 2;
+      return std::nullopt;
+    }
+  }
+  c.replay_cache_bytes = static_cast<std::size_t>(replay_cache_mb) << 20;
+  c.synchronous_full = synchronous == "full";
   c.vector_kernels = *parse_vector_kernels(kernels);
   c.upload_quota.window = std::chrono::minutes(quota_minutes);
   c.request_timeout = std::chrono::seconds(request_timeout);

@@ -21,6 +21,7 @@ struct config {
   std::string web_root;  // static files for the web client; empty = none
   std::string log_level = "info";
   std::string admin_token;  // may retire any model; empty = no admin
+  bool admin_token_from_argv = false;  // visible in `ps`: the app warns
   std::string seed_models;  // a folder of .xml files uploaded on start by the "house" account
   bool ladder = true;       // run matchmaking
   std::optional<std::string> port_file;  // write the bound port here once listening
@@ -37,7 +38,21 @@ struct config {
   std::size_t max_body_bytes = 1 << 20;   // = the loader's file limit
   std::size_t max_header_bytes = 8 * 1024;
   std::chrono::seconds request_timeout{30};  // to read a request or write a response
-  std::size_t replay_cache_bytes = 64 << 20;
+  // Holds at least one limit-sized replay (about 93 MB): see replay_service.hpp.
+  std::size_t replay_cache_bytes = std::size_t{256} << 20;
+  int replay_workers = 1;  // replay threads, below the bout workers' priority
+  int replay_queue = 16;   // distinct replays waiting; beyond: 503 busy
+  int max_bout_attempts = 3;  // claims of a bout whose runs crashed the server, then failed
+  bool synchronous_full = false;  // SQLite synchronous=FULL instead of NORMAL (docs/server.md)
+
+  // Abuse limits at the edge, per client address (http/rate_limiter.hpp,
+  // http/connection_limiter.hpp). Tests lower them per server instance.
+  int max_connections = 0;  // in total; 0 = the file limit less a reserve
+  int max_connections_per_address = 64;
+  int accounts_per_hour = 20;       // account creations per address, a bucket of this size
+  int costly_per_minute = 120;      // uploads, challenges, replays, leagues, WebSocket upgrades
+  int rate_table_size = 16384;      // addresses each limiter remembers (least recent evicted)
+  std::string trusted_proxy;        // an address whose X-Forwarded-For is believed; empty = none
 
   int resolved_workers() const;
   int resolved_io_threads() const;

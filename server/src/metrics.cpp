@@ -107,6 +107,10 @@ std::string metrics::render(const gauges& g) const {
   line("# HELP sodasumo_viewer_skips_total Times a slow viewer's queued frames were dropped.");
   line("# TYPE sodasumo_viewer_skips_total counter");
   line(fmt::format("sodasumo_viewer_skips_total {}", skips_.load(std::memory_order_relaxed)));
+  line("# HELP sodasumo_connections_refused_total Connections refused for their address's cap.");
+  line("# TYPE sodasumo_connections_refused_total counter");
+  line(fmt::format("sodasumo_connections_refused_total {}",
+                   refused_connections_.load(std::memory_order_relaxed)));
   return out;
 }
 

@@ -28,6 +28,8 @@ class metrics {
   void add_live_bouts(int delta) { live_bouts_.fetch_add(delta, std::memory_order_relaxed); }
   // A slow viewer's queued frames were dropped (it resumes at a keyframe).
   void record_skip() { skips_.fetch_add(1, std::memory_order_relaxed); }
+  // A connection over its address's cap was answered 429 and closed.
+  void record_refused_connection() { refused_connections_.fetch_add(1, std::memory_order_relaxed); }
 
   struct gauges {
     int queue_depth = 0;
@@ -57,6 +59,7 @@ class metrics {
   std::atomic<int> viewers_{0};
   std::atomic<int> live_bouts_{0};
   std::atomic<std::uint64_t> skips_{0};
+  std::atomic<std::uint64_t> refused_connections_{0};
 };
 
 }  // namespace soda::server

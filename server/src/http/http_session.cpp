@@ -13,8 +13,17 @@ namespace beast = boost::beast;
 namespace net = boost::asio;
 
 http_session::http_session(net::ip::tcp::socket&& socket, const api& routes, metrics& stats,
-                           session_limits limits)
-    : stream_(std::move(socket)), api_(routes), stats_(stats), limits_(limits) {}
+                           session_limits limits, edge_limits& edge,
+                           std::shared_ptr<const void> connection)
+    : stream_(std::move(socket)),
+      api_(routes),
+      stats_(stats),
+      edge_(edge),
+      connection_(std::move(connection)),
+      limits_(limits) {
+  beast::error_code ec;
+  peer_ = stream_.socket().remote_endpoint(ec).address();
+}
 
 void http_session::run() {
   net::dispatch(stream_.get_executor(),
@@ -58,9 +67,15 @@ void http_session::on_read(beast::error_code ec, std::size_t) {
   req_ = parser_->release();
   const auto match = api_.routes().find(req_.method(), req_.target());
   route_ = match.found ? match.index : stats_.route_count();
+  if (match.found) {
+    if (auto refused = edge_.check(req_, api::cost_of(match.index), edge_.client_of(peer_, req_))) {
+      return send(std::move(*refused));
+    }
+  }
   if (beast::websocket::is_upgrade(req_)) {
     auto target = api_.websocket_target(req_, match);
     if (auto* refused = std::get_if<reply>(&target)) return send(std::move(*refused));
+    std::get<watch_target>(target).connection = std::move(connection_);
     stats_.record_request(route_, 101, std::chrono::steady_clock::now() - started_);
     std::make_shared<websocket_session>(stream_.release_socket(), api_.live().viewer_strand(),
                                         api_.live(), stats_,

@@ -26,8 +26,9 @@ struct session_limits {
 
 class http_session : public std::enable_shared_from_this<http_session> {
  public:
+  // `connection` is the connection limiter's ticket, held until the socket closes.
   http_session(boost::asio::ip::tcp::socket&& socket, const api& routes, metrics& stats,
-               session_limits limits);
+               session_limits limits, edge_limits& edge, std::shared_ptr<const void> connection);
   void run();
 
  private:
@@ -47,6 +48,9 @@ class http_session : public std::enable_shared_from_this<http_session> {
   request req_;
   const api& api_;
   metrics& stats_;
+  edge_limits& edge_;
+  std::shared_ptr<const void> connection_;
+  boost::asio::ip::address peer_;
   session_limits limits_;
   std::size_t route_ = 0;
   std::chrono::steady_clock::time_point started_;

@@ -124,6 +124,19 @@ class store {
   bool fail_bout(row_id id, const std::string& error);
   // Bouts left running by a previous process go back to the queue.
   int requeue_running();
+  // ---- budgets (store_budgets.cpp)
+  // A challenge, queued only if its requester has fewer than `max_queued`
+  // bouts queued or running: the check and the insert are one statement in
+  // one transaction, so concurrent requests cannot pass the limit together.
+  // Nothing when the limit is reached.
+  std::optional<row_id> enqueue_challenge(const bout_spec& spec, int max_queued);
+  // Bouts left running by a previous process that had been claimed
+  // `max_attempts` times or more (each claim ended in a crash) are failed
+  // with the reason "crashed the server N times" instead of going back to the
+  // queue; call before requeue_running(). Returns their ids.
+  std::vector<row_id> fail_crashed_bouts(int max_attempts);
+  // synchronous=FULL (an fsync per commit) instead of NORMAL (docs/server.md).
+  void set_synchronous_full(bool full);
   // A running bout this process will not finish (shutdown) goes back.
   bool requeue(row_id id);
   int queue_depth();

@@ -95,6 +95,19 @@ class watcher {
       throw cli_error(server_error, "cannot reach the server at " + server.base + ": " +
                                         e.code().message() + ".");
     }
+    // The bout's requester (or the admin) turns a queued bout live by
+    // watching it; so the stored token goes along when there is one. Anyone
+    // may watch without one.
+    std::string token;
+    try {
+      token = resolve_token(o_.remote, server);
+    } catch (const cli_error&) {
+    }
+    if (!token.empty()) {
+      ws.set_option(websocket::stream_base::decorator([token](websocket::request_type& req) {
+        req.set(beast::http::field::authorization, "Bearer " + token);
+      }));
+    }
     websocket::response_type res;
     beast::error_code ec;
     ws.handshake(res, server.authority, server.path_prefix + target, ec);
@@ -199,6 +212,7 @@ void add_watch_commands(CLI::App& app, context& ctx) {
   w->add_option("--speed", o->speed, "Replay speed of a finished bout")->check(CLI::Range(0.25, 16.0));
   w->add_flag("--plain", o->plain, "Progress lines instead of the animation, even on a terminal");
   add_server_option(w, o->remote, ctx);
+  add_token_option(w, o->remote);
   w->callback([o, &ctx] {
     ctx.action = [o, &ctx] {
       const auto id = parse_id(o->bout);

@@ -5,7 +5,7 @@
 // gotMessages}), onDecodeError(err).
 
 import { ReplayStream } from "./replay.js";
-import { wsUrl } from "./api.js";
+import { wsUrl, account } from "./api.js";
 
 export class LiveConnection {
   constructor(path, handlers = {}) {
@@ -16,7 +16,13 @@ export class LiveConnection {
     this.opened = false;
     this.gotMessages = 0;
     this.closed = false;
-    this.ws = new WebSocket(wsUrl(path));
+    // A browser cannot set Authorization on a WebSocket: the token goes as a
+    // second subprotocol, and the server answers with "sodasumo" only
+    // (docs/live.md). It lets the bout's requester turn a queued bout live.
+    const protocols = ["sodasumo"];
+    const token = account.token;
+    if (token && /^[A-Za-z0-9_.-]+$/.test(token)) protocols.push(`sodasumo.bearer.${token}`);
+    this.ws = new WebSocket(wsUrl(path), protocols);
     this.ws.binaryType = "arraybuffer";
     this.ws.onopen = () => { this.opened = true; this.call("onOpen"); };
     this.ws.onmessage = (ev) => this.onMessage(ev);

@@ -10,6 +10,10 @@ info:
     Limits (flags in docs/server.md): request body 1 MiB, headers 8 KiB, 30 s to read a
     request; models as docs/models.md; 20 uploads per account per hour; 20 queued
     challenges per account; pages of at most 200; leagues as docs/leagues.md.
+    Per client address (docs/security.md, "Budgets and abuse limits"): 20 accounts an hour,
+    120 costly requests a minute (uploads, challenges, replays, league writes, WebSocket
+    upgrades), 64 open connections; over a limit the answer is 429 `rate_limited` (or
+    `too_many_connections`) with `Retry-After` and `retry_after` in seconds.
 servers:
   - url: http://127.0.0.1:8080
 components:
@@ -34,6 +38,25 @@ components:
   responses:
     error:
       description: An error
+      content:
+        application/json:
+          schema: {$ref: '#/components/schemas/Error'}
+    rate_limited:
+      description: >
+        `rate_limited`: this client address is over a per-address limit (or, for challenges,
+        the account has its most bouts queued); `too_many_connections`: the address has its most
+        connections open. Retry after the seconds given.
+      headers:
+        Retry-After: {schema: {type: integer}, description: seconds}
+      content:
+        application/json:
+          schema: {$ref: '#/components/schemas/Error'}
+    unavailable:
+      description: >
+        `busy`: the replay queue is full (Retry-After: 5); `stopping`: the server is stopping
+        (Retry-After: 30). Queued replays are answered this way on a graceful stop.
+      headers:
+        Retry-After: {schema: {type: integer}, description: seconds}
       content:
         application/json:
           schema: {$ref: '#/components/schemas/Error'}
@@ -307,6 +330,7 @@ paths:
               schema: {$ref: '#/components/schemas/Account'}
         '400': {$ref: '#/components/responses/error'}
         '409': {$ref: '#/components/responses/error'}
+        '429': {$ref: '#/components/responses/rate_limited'}
   /api/accounts/me:
     get:
       summary: The account the token belongs to
@@ -354,7 +378,7 @@ paths:
             application/json:
               schema: {$ref: '#/components/schemas/Error'}
         '429':
-          description: Over the upload quota
+          description: Over the account's upload quota, or the address's rate of costly requests
           headers:
             Retry-After: {schema: {type: integer}}
           content:
@@ -480,7 +504,7 @@ paths:
         '401': {$ref: '#/components/responses/error'}
         '404': {$ref: '#/components/responses/error'}
         '409': {$ref: '#/components/responses/error'}
-        '429': {$ref: '#/components/responses/error'}
+        '429': {$ref: '#/components/responses/rate_limited'}
     get:
       summary: Recent bouts, newest first
       parameters:
@@ -514,6 +538,9 @@ paths:
   /api/bouts/{id}/replay:
     get:
       summary: The bout's replay (docs/replay-format.md), played again and checked against its hash
+      description: >
+        Computed on the replay threads, below the bout workers' priority; concurrent requests for
+        one bout share one computation (docs/server.md, "Limits and budgets").
       parameters: [{$ref: '#/components/parameters/id'}]
       responses:
         '200':
@@ -522,7 +549,9 @@ paths:
             application/vnd.sodasumo.replay: {}
         '404': {$ref: '#/components/responses/error'}
         '409': {$ref: '#/components/responses/error'}
+        '429': {$ref: '#/components/responses/rate_limited'}
         '500': {$ref: '#/components/responses/error'}
+        '503': {$ref: '#/components/responses/unavailable'}
   /api/bouts/{id}/live:
     get:
       summary: "WebSocket: the bout live, or as a replay once finished (messages in docs/live.md)"
@@ -530,7 +559,10 @@ paths:
         Send Upgrade: websocket. Binary messages are replay-format messages (header, records,
         trailer); text messages are JSON control messages (waiting, bout, skipped, result, error).
         A bout that is being broadcast shows status running and result null everywhere until its
-        broadcast ends.
+        broadcast ends. Only the bout's requester (or the admin) turns a queued bout live by
+        watching it; to be known, a client sends `Authorization: Bearer <token>`, or, from a
+        browser, offers the subprotocols `sodasumo` and `sodasumo.bearer.<token>` (the server
+        answers `sodasumo`). Anyone else waits and gets the replay.
       parameters:
         - {$ref: '#/components/parameters/id'}
         - name: speed
@@ -542,6 +574,7 @@ paths:
         '400': {$ref: '#/components/responses/error'}
         '404': {$ref: '#/components/responses/error'}
         '426': {$ref: '#/components/responses/error'}
+        '429': {$ref: '#/components/responses/rate_limited'}
         '503': {$ref: '#/components/responses/error'}
   /api/tv:
     get:
@@ -549,6 +582,7 @@ paths:
       responses:
         '101': {description: Switching to the WebSocket protocol}
         '426': {$ref: '#/components/responses/error'}
+        '429': {$ref: '#/components/responses/rate_limited'}
         '503': {$ref: '#/components/responses/error'}
   /api/leagues:
     post:
@@ -581,6 +615,7 @@ paths:
         '401': {$ref: '#/components/responses/error'}
         '403': {$ref: '#/components/responses/error'}
         '409': {$ref: '#/components/responses/error'}
+        '429': {$ref: '#/components/responses/rate_limited'}
     get:
       summary: League seasons, newest first
       parameters:
@@ -640,3 +675,4 @@ paths:
         '403': {$ref: '#/components/responses/error'}
         '404': {$ref: '#/components/responses/error'}
         '409': {$ref: '#/components/responses/error'}
+        '429': {$ref: '#/components/responses/rate_limited'}

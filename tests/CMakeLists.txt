@@ -48,6 +48,8 @@ if(SODA_BUILD_SERVER)
     server/league_test.cpp
     server/league_crash_test.cpp
     server/league_cli_test.cpp
+    server/limits_test.cpp
+    server/budgets_test.cpp
   )
   target_link_libraries(server_tests PRIVATE sodasumo_server_lib soda_warnings GTest::gtest_main)
   target_compile_definitions(server_tests PRIVATE

@@ -278,13 +278,13 @@ TEST_F(LiveTest, SlowAndStalledViewersNeitherSlowTheBoutNorOthers) {
   EXPECT_EQ(metrics.find("sodasumo_viewer_skips_total 0"), std::string::npos);
 }
 
-TEST_F(LiveTest, AViewerOfAQueuedLadderBoutWaitsAndWatchesItLive) {
+TEST_F(LiveTest, TheRequesterWatchingAQueuedBoutTurnsItLive) {
   start();
   // Stop the workers from claiming at once: fill them with two long bouts.
   challenge(60, false, 0, 1);
   challenge(60, false, 1, 2);
   const auto id = challenge(2, false, 0, 2);
-  ws_viewer v(port, "/api/bouts/" + std::to_string(id) + "/live");
+  ws_viewer v(port, "/api/bouts/" + std::to_string(id) + "/live", 0, token);
   auto first = v.read();
   ASSERT_TRUE(first.has_value());
   // Either it was still queued (waiting, then live), or a worker had it
@@ -296,6 +296,51 @@ TEST_F(LiveTest, AViewerOfAQueuedLadderBoutWaitsAndWatchesItLive) {
     EXPECT_EQ((*log.bout_message)["mode"], "live");
   }
   expect_whole_bout(log, stored_replay(id));
+}
+
+TEST_F(LiveTest, AnAnonymousViewerOfAQueuedBoutWaitsForItAndGetsTheReplay) {
+  start();
+  challenge(60, false, 0, 1);
+  challenge(60, false, 1, 2);
+  const auto id = challenge(2, false, 0, 2);
+  // Someone else's token counts as anonymous for this bout.
+  const auto other = register_account(port, "mallory");
+  ws_viewer anonymous(port, "/api/bouts/" + std::to_string(id) + "/live");
+  ws_viewer stranger(port, "/api/bouts/" + std::to_string(id) + "/live", 0, other);
+  for (auto* v : {&anonymous, &stranger}) {
+    const auto log = watch(*v, std::chrono::seconds(120));
+    ASSERT_TRUE(log.result.has_value());
+    ASSERT_TRUE(log.bout_message.has_value());
+    EXPECT_EQ((*log.bout_message)["mode"], "replay");
+    expect_whole_bout(log, stored_replay(id));
+  }
+  EXPECT_FALSE(bout(id)["live"].get<bool>());
+}
+
+TEST_F(LiveTest, ViewersOfAFinishedBoutShareOneReplayThatStopsWhenTheyLeave) {
+  start();
+  const auto id = challenge(4, false);
+  ASSERT_TRUE(wait_for([&] { return bout(id)["status"] == "done"; }, 60));
+  const auto target = "/api/bouts/" + std::to_string(id) + "/live?speed=0.25";
+  {
+    // The second joins the first's broadcast late: the viewer count says so.
+    ws_viewer first(port, target);
+    read_binaries(first, 30);
+    ws_viewer second(port, target);
+    std::optional<ws_message> hello;
+    while ((hello = second.read()) && hello->binary) {
+    }
+    ASSERT_TRUE(hello.has_value());
+    EXPECT_EQ(hello->json()["type"], "bout");
+    EXPECT_EQ(hello->json()["viewers"], 2);
+  }
+  // Both left: the broadcast stops, so a newcomer starts a broadcast of its own.
+  std::this_thread::sleep_for(std::chrono::seconds(1));
+  ws_viewer third(port, target);
+  auto hello = third.read();
+  ASSERT_TRUE(hello.has_value());
+  EXPECT_EQ(hello->json()["viewers"], 1);
+  read_binaries(third, 5);
 }
 
 TEST_F(LiveTest, AnIdleTvSaysSoOnceAndThenEveryFewSeconds) {

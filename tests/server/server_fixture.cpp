@@ -109,7 +109,11 @@ server_process::server_process(const std::filesystem::path& db, std::vector<std:
   const auto dir = db.parent_path();
   const auto port_file = dir / ("port-" + std::to_string(std::random_device{}()));
   log_path_ = dir / "server.log";
-  std::vector<std::string> args = {SODA_SERVER_BINARY, "--listen",    "127.0.0.1:0",
+  // SODA_TEST_SERVER_BINARY runs another build's server (an older one, to see
+  // a test fail on the code it guards against).
+  const char* other = std::getenv("SODA_TEST_SERVER_BINARY");
+  const std::string binary = other && *other ? other : SODA_SERVER_BINARY;
+  std::vector<std::string> args = {binary,           "--listen",    "127.0.0.1:0",
                                    "--db",             db.string(),   "--port-file",
                                    port_file.string(), "--log-level", "info"};
   args.insert(args.end(), extra.begin(), extra.end());

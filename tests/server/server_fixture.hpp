@@ -70,6 +70,7 @@ class server_process {
   server_process(const std::filesystem::path& db, std::vector<std::string> extra_args = {});
   ~server_process();
   unsigned short port() const { return port_; }
+  int pid() const { return pid_; }
   void kill(int signal);
   int wait();  // exit code, or 128 + signal
   std::string log() const;

@@ -44,3 +44,31 @@ TEST(ServerFlags, AnUnknownKernelSetIsAUsageErrorAndCreatesNoDatabase) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(ServerFlags, AnAdminTokenOnTheCommandLineIsWarnedAboutAndTheFileLimitIsLogged) {
+  temp_dir dir;
+  server_process server(dir.path() / "admin.db", {"--admin-token", "sst_visible", "--synchronous", "full"});
+  ASSERT_TRUE(wait_for([&] { return server.log().find("listening on") != std::string::npos; }, 30));
+  EXPECT_NE(server.log().find("--admin-token, which any local user can read in ps"), std::string::npos)
+      << server.log();
+  EXPECT_NE(server.log().find("open files: soft limit"), std::string::npos) << server.log();
+  const auto me = http_get(server.port(), "/api/accounts/me", bearer("sst_visible"));
+  EXPECT_EQ(me.status, 200u);
+  EXPECT_EQ(me.json()["admin"], true);
+  server.kill(SIGTERM);
+  EXPECT_EQ(server.wait(), 0) << server.log();
+}
+
+TEST(ServerFlags, AnAdminTokenFromTheEnvironmentIsNotWarnedAbout) {
+  temp_dir dir;
+  ::setenv("SODASUMO_ADMIN_TOKEN", "sst_from_env", 1);
+  server_process server(dir.path() / "admin.db");
+  ::unsetenv("SODASUMO_ADMIN_TOKEN");
+  ASSERT_TRUE(wait_for([&] { return server.log().find("listening on") != std::string::npos; }, 30));
+  EXPECT_EQ(server.log().find("--admin-token, which"), std::string::npos) << server.log();
+  EXPECT_EQ(http_get(server.port(), "/api/accounts/me", bearer("sst_from_env")).json()["admin"], true);
+}
+
+}  // namespace

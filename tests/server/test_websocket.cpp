@@ -7,8 +7,15 @@ namespace soda::test {
 namespace beast = boost::beast;
 namespace net = boost::asio;
 
-ws_viewer::ws_viewer(unsigned short port, const std::string& target, int receive_buffer)
+ws_viewer::ws_viewer(unsigned short port, const std::string& target, int receive_buffer,
+                     const std::string& bearer_token)
     : ws_(ioc_) {
+  if (!bearer_token.empty()) {
+    ws_.set_option(beast::websocket::stream_base::decorator(
+        [bearer_token](beast::websocket::request_type& req) {
+          req.set(beast::http::field::authorization, "Bearer " + bearer_token);
+        }));
+  }
   auto& socket = beast::get_lowest_layer(ws_).socket();
   socket.open(net::ip::tcp::v4());
   if (receive_buffer > 0) socket.set_option(net::socket_base::receive_buffer_size(receive_buffer));

@@ -26,7 +26,9 @@ class ws_viewer {
  public:
   // Connects and upgrades; throws boost::system::system_error on failure.
   // `receive_buffer` > 0 shrinks the socket's receive buffer (a slow viewer).
-  ws_viewer(unsigned short port, const std::string& target, int receive_buffer = 0);
+  // `bearer_token` goes in an Authorization header, as the CLI sends it.
+  ws_viewer(unsigned short port, const std::string& target, int receive_buffer = 0,
+            const std::string& bearer_token = {});
   // The next message; nothing when the server closed (close_code() says how)
   // or `timeout` passed (timed_out()).
   std::optional<ws_message> read(std::chrono::milliseconds timeout = std::chrono::seconds(20));

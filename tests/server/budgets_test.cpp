@@ -1,0 +1,253 @@
+// The work budgets (docs/server.md, "Limits and budgets") against the server
+// binary as a child process, so that its memory can be read from /proc and it
+// can be killed with -9: replays never delay bouts, a bout that keeps
+// crashing the server is failed, and a kill -9 in the middle of writes loses
+// nothing that was answered.
+#include <gtest/gtest.h>
+
+#include <signal.h>
+
+#include <atomic>
+#include <fstream>
+#include <mutex>
+#include <set>
+#include <thread>
+
+#include <SQLiteCpp/Database.h>
+#include <SQLiteCpp/Statement.h>
+
+#include "server_fixture.hpp"
+#include "soda/model_xml.hpp"
+#include "test_websocket.hpp"
+
+namespace {
+
+using namespace soda::test;
+using clock_type = std::chrono::steady_clock;
+
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool sanitized = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool sanitized = true;
+#else
+constexpr bool sanitized = false;
+#endif
+#else
+constexpr bool sanitized = false;
+#endif
+
+// The resident set of a process, in MiB, from /proc/PID/status.
+double rss_mib(int pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/status");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("VmRSS:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
+  }
+  return 0;
+}
+
+long long upload_id(unsigned short port, const std::string& token, const std::string& name) {
+  const auto r = upload(port, token, read_text(project_model_path(name)));
+  if (r.status != 201) throw std::runtime_error(r.body);
+  return r.json()["id"].get<long long>();
+}
+
+long long challenge(unsigned short port, const std::string& token, long long a, long long b,
+                    int seconds, const std::string& ruleset) {
+  const auto r = http_post(port, "/api/bouts",
+                           nlohmann::json{{"left", a}, {"right", b}, {"seconds", seconds},
+                                          {"ruleset", ruleset}}.dump(),
+                           bearer(token));
+  if (r.status != 202) throw std::runtime_error(r.body);
+  return r.json()["id"].get<long long>();
+}
+
+std::string status_of(unsigned short port, long long id) {
+  return http_get(port, "/api/bouts/" + std::to_string(id)).json()["status"].get<std::string>();
+}
+
+// The figure of issue 12. The largest project pair (bulldozer v caterpillar)
+// over 600 s of classic is the limit-sized bout (a replay of about 93 MB and
+// seconds of CPU); under the sanitizers, which run it several times slower,
+// the bout is 120 s. Twelve anonymous replay requests and four viewers of it
+// are in flight when a 1 s challenge is posted: it must finish within 5 s, and
+// the server's RSS must stay within the bound docs/server.md states: the
+// process before the replay plus three replay sizes (the recorder's buffer,
+// the shared copy the cache and every answer point at, and the viewers' one
+// shared tape), here 400 MiB in all.
+TEST(Budgets, AChallengeFinishesWithinFiveSecondsWhileAnonymousReplaysAndViewersWait) {
+  temp_dir dir;
+  server_process server(dir.path() / "figure.db",
+                        {"--workers", "1", "--no-ladder", "--placement-matches", "0"});
+  const auto port = server.port();
+  const auto token = register_account(port, "alice");
+  const auto big_a = upload_id(port, token, "bulldozer");
+  const auto big_b = upload_id(port, token, "caterpillar");
+  const auto small_a = upload_id(port, token, "inchworm");
+  const auto small_b = upload_id(port, token, "jelly_blob");
+  const int seconds = sanitized ? 120 : 600;
+  const auto big = challenge(port, token, big_a, big_b, seconds, "classic");
+  ASSERT_TRUE(wait_for([&] { return status_of(port, big) == "done"; }, 900));
+  const double rss_before = rss_mib(server.pid());
+
+  std::atomic<bool> sampling{true};
+  std::atomic<double> rss_max{rss_before};
+  std::thread sampler([&] {
+    while (sampling) {
+      const double now = rss_mib(server.pid());
+      if (now > rss_max) rss_max = now;
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+  });
+  std::mutex results_mutex;
+  std::vector<http_result> replays;
+  std::vector<std::thread> requests;
+  const auto replay_path = "/api/bouts/" + std::to_string(big) + "/replay";
+  for (int i = 0; i < 12; ++i) {
+    requests.emplace_back([&] {
+      auto r = http_get(port, replay_path);
+      std::scoped_lock lock(results_mutex);
+      replays.push_back(std::move(r));
+    });
+  }
+  std::vector<std::unique_ptr<ws_viewer>> viewers;
+  for (int i = 0; i < 4; ++i) {
+    viewers.push_back(std::make_unique<ws_viewer>(port, "/api/bouts/" + std::to_string(big) + "/live"));
+  }
+  // Let the replay start before the challenge arrives.
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  const auto posted = clock_type::now();
+  const auto quick = challenge(port, token, small_a, small_b, 1, "arena");
+  EXPECT_TRUE(wait_for([&] { return status_of(port, quick) == "done"; }, 120));
+  const std::chrono::duration<double> took = clock_type::now() - posted;
+  std::cout << "[figure] a 1 s challenge finished " << took.count()
+            << " s after it was posted, behind 12 replay requests and 4 viewers of a " << seconds
+            << " s classic bout" << std::endl;
+  EXPECT_LT(took.count(), 5.0);
+
+  // Every request gets the same replay: one computation served them all.
+  for (auto& t : requests) t.join();
+  for (auto& v : viewers) {
+    // Each is told about the bout (the replay's `bout` message) once the replay is there.
+    auto m = v->read(std::chrono::seconds(60));
+    EXPECT_TRUE(m.has_value());
+  }
+  viewers.clear();
+  sampling = false;
+  sampler.join();
+  std::set<std::size_t> sizes;
+  for (const auto& r : replays) {
+    EXPECT_EQ(r.status, 200u) << r.body.substr(0, 200);
+    sizes.insert(r.body.size());
+  }
+  EXPECT_EQ(sizes.size(), 1u);
+  const double replay_mib = static_cast<double>(*sizes.begin()) / (1 << 20);
+  std::cout << "[figure] replay " << replay_mib << " MiB; server RSS " << rss_before
+            << " MiB before, at most " << rss_max.load() << " MiB while serving" << std::endl;
+  EXPECT_LT(rss_max.load(), 400.0);
+  EXPECT_LT(rss_max.load(), rss_before + 3 * replay_mib + 64);
+  EXPECT_EQ(http_get(port, "/healthz").status, 200u);
+}
+
+TEST(Budgets, ABoutThatKeepsCrashingTheServerIsFailedAfterItsAttempts) {
+  temp_dir dir;
+  const auto db = dir.path() / "crashing.db";
+  const std::vector<std::string> args = {"--workers", "1", "--no-ladder", "--placement-matches", "0",
+                                         "--max-bout-attempts", "2"};
+  long long id = 0;
+  for (int run = 1; run <= 2; ++run) {
+    server_process server(db, args);
+    if (run == 1) {
+      const auto token = register_account(server.port(), "alice");
+      id = challenge(server.port(), token, upload_id(server.port(), token, "bulldozer"),
+                     upload_id(server.port(), token, "caterpillar"), 600, "classic");
+    }
+    // The bout is in a worker's hands when the process dies (as a crash it
+    // caused would kill it).
+    ASSERT_TRUE(wait_for([&] { return status_of(server.port(), id) == "running"; }, 60));
+    server.kill(SIGKILL);
+    server.wait();
+  }
+  server_process server(db, args);
+  const auto bout = http_get(server.port(), "/api/bouts/" + std::to_string(id)).json();
+  EXPECT_EQ(bout["status"], "failed");
+  EXPECT_EQ(bout["error"], "crashed the server 2 times");
+  EXPECT_NE(server.log().find("crashed the server 2 times"), std::string::npos) << server.log();
+  EXPECT_EQ(http_get(server.port(), "/healthz").status, 200u);
+}
+
+TEST(Budgets, KillNineDuringWritesLosesNothingThatWasAnswered) {
+  temp_dir dir;
+  const auto db = dir.path() / "writes.db";
+  const auto base = soda::load_model(read_text(project_model_path("inchworm"))).value();
+  struct stored {
+    long long id;
+    std::string xml;
+  };
+  std::mutex mutex;
+  std::vector<stored> answered;
+  std::vector<std::string> tokens;
+  {
+    server_process server(db, {"--no-ladder", "--placement-matches", "1", "--upload-quota", "100000"});
+    const auto port = server.port();
+    std::atomic<bool> go{true};
+    std::vector<std::thread> writers;
+    for (int t = 0; t < 4; ++t) {
+      writers.emplace_back([&, t] {
+        std::string token;
+        try {
+          token = register_account(port, "writer" + std::to_string(t));
+        } catch (const std::exception&) {
+          return;
+        }
+        {
+          std::scoped_lock lock(mutex);
+          tokens.push_back(token);
+        }
+        for (int i = 0; go && i < 10000; ++i) {
+          auto m = base;
+          m.masses.at(static_cast<std::size_t>(i) % m.masses.size()).y += 0.01 * (t * 10000 + i + 1);
+          const auto xml = soda::export_model(m);
+          try {
+            const auto r = upload(port, token, xml);
+            if (r.status == 201) {
+              std::scoped_lock lock(mutex);
+              answered.push_back({r.json()["id"].get<long long>(), xml});
+            }
+          } catch (const std::exception&) {
+            return;  // the server died under us
+          }
+        }
+      });
+    }
+    const bool enough = wait_for([&] {
+      std::scoped_lock lock(mutex);
+      return answered.size() >= 40;
+    }, 60);
+    server.kill(SIGKILL);
+    EXPECT_EQ(server.wait(), 128 + SIGKILL);
+    go = false;
+    for (auto& w : writers) w.join();
+    ASSERT_TRUE(enough);
+  }
+  {
+    SQLite::Database raw(db.string());
+    EXPECT_EQ(raw.execAndGet("PRAGMA integrity_check").getString(), "ok");
+  }
+  server_process again(db, {"--no-ladder"});
+  EXPECT_EQ(http_get(again.port(), "/healthz").status, 200u);
+  for (const auto& t : tokens) EXPECT_EQ(http_get(again.port(), "/api/accounts/me", bearer(t)).status, 200u);
+  for (const auto& s : answered) {
+    const auto r = http_get(again.port(), "/api/models/" + std::to_string(s.id) + "/xml");
+    ASSERT_EQ(r.status, 200u) << "model " << s.id;
+    EXPECT_EQ(r.body, s.xml) << "model " << s.id;
+  }
+  // The placement matches booked with each upload are there, none half-written.
+  SQLite::Database raw(db.string());
+  EXPECT_EQ(raw.execAndGet("SELECT count(*) FROM bouts WHERE kind = 'placement' AND left_id NOT IN "
+                           "(SELECT id FROM models)").getInt(),
+            0);
+}
+
+}  // namespace

@@ -550,7 +550,11 @@ paths:
         '404': {$ref: '#/components/responses/error'}
         '409': {$ref: '#/components/responses/error'}
         '429': {$ref: '#/components/responses/rate_limited'}
-        '500': {$ref: '#/components/responses/error'}
+        '500':
+          description: "`replay_mismatch`, `replay_too_large` (larger than --replay-cache-mb), `internal`"
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Error'}
         '503': {$ref: '#/components/responses/unavailable'}
   /api/bouts/{id}/live:
     get:

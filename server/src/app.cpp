@@ -5,11 +5,13 @@
 #include <fstream>
 #include <sstream>
 
+#include <boost/asio/executor_work_guard.hpp>
 #include <spdlog/spdlog.h>
 
 #include "soda/model_hash.hpp"
 #include "soda/model_xml.hpp"
 #include "soda/vector_kernels.hpp"
+#include "http/in_flight.hpp"
 #include "tokens.hpp"
 
 namespace soda::server {
@@ -179,10 +181,16 @@ int app::run(bool handle_signals) {
 
 void app::stop() {
   std::call_once(stopping_, [this] {
+    // Once the listener is closed, the IO threads may find no work left (a
+    // session waiting for a replay has no operation pending) and return
+    // before the answers the stop gives are posted: keep them running until
+    // the end below.
+    auto keep_running = std::make_shared<net::executor_work_guard<net::io_context::executor_type>>(
+        ioc_.get_executor());
     api_.set_stopping();
     listener_->stop();
     // Waiting for the workers blocks, so it happens off the IO threads.
-    stopper_ = std::thread([this] {
+    stopper_ = std::thread([this, keep_running] {
       // No new league bouts for workers that are stopping.
       leagues_.stop();
       // Broadcasts store their results now; workers that finish a live bout
@@ -191,10 +199,17 @@ void app::stop() {
       // Queued replays are answered 503 now rather than computed first.
       replay_queue_.stop();
       pool_.stop();
+      // The answers the stop gave (503 to queued replays) are posted to
+      // their sessions; on a busy machine they may need longer than the
+      // moment below to be taken up. Bounded: a stop takes at most 2 s more.
+      for (int i = 0; i < 200 && http::requests_in_flight() > 0; ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      }
       // A moment for viewers' close frames to go out before the IO threads end.
-      net::post(ioc_, [this] {
+      net::post(ioc_, [this, keep_running] {
         stop_timer_.expires_after(std::chrono::milliseconds(300));
-        stop_timer_.async_wait([this](const boost::system::error_code&) {
+        stop_timer_.async_wait([this, keep_running](const boost::system::error_code&) {
+          keep_running->reset();
           signals_.cancel();
           ioc_.stop();
         });

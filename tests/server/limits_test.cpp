@@ -139,8 +139,12 @@ TEST_F(LimitsTest, ConnectionsBeyondTheAddressCapAre429AndTheRestAreServed) {
   // Closing connections frees their places.
   held.clear();
   ASSERT_TRUE(wait_for([&] { return http_get(port, "/healthz").status == 200; }, 5));
+  // Five refused above, and any of the polls just now that came before the
+  // server had seen the held ones close.
   const auto metrics = http_get(port, "/metrics").body;
-  EXPECT_NE(metrics.find("sodasumo_connections_refused_total 5"), std::string::npos);
+  const auto at = metrics.find("sodasumo_connections_refused_total ");
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_GE(std::stoi(metrics.substr(at + 35)), 5);
 }
 
 TEST_F(LimitsTest, SlowLorisClientsHoldNothingOthersNeed) {
@@ -192,6 +196,26 @@ TEST_F(LimitsTest, TheChallengeLimitHoldsUnderConcurrentRequests) {
   EXPECT_EQ(accepted.load(), 3);
   EXPECT_EQ(refused.load(), 13);
   expect_healthy();
+}
+
+TEST_F(LimitsTest, ABrowserOffersItsTokenAsASubprotocolAndOnlySodasumoIsEchoed) {
+  start(config());
+  const auto token = register_account(port, "alice");
+  raw_client ws(port);
+  ws.send("GET /api/tv HTTP/1.1\r\nHost: x\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
+          "Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Version: 13\r\n"
+          "Sec-WebSocket-Protocol: sodasumo, sodasumo.bearer." + token + "\r\n\r\n");
+  std::string head;
+  std::array<char, 1024> buf{};
+  while (head.find("\r\n\r\n") == std::string::npos) {
+    boost::system::error_code ec;
+    const auto n = ws.socket.read_some(net::buffer(buf), ec);
+    ASSERT_FALSE(ec) << head;
+    head.append(buf.data(), n);
+  }
+  EXPECT_EQ(head.rfind("HTTP/1.1 101", 0), 0u) << head;
+  EXPECT_NE(head.find("Sec-WebSocket-Protocol: sodasumo\r\n"), std::string::npos) << head;
+  EXPECT_EQ(head.find(token), std::string::npos) << head;
 }
 
 TEST(RateLimiter, ABucketRefillsAtItsRateAndForgetsTheLeastRecentAddress) {

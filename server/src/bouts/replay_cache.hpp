@@ -21,6 +21,7 @@ class replay_cache {
   replay_bytes find(storage::row_id bout);
   void insert(storage::row_id bout, replay_bytes bytes);
   std::size_t bytes() const;
+  std::size_t capacity() const { return capacity_; }
 
  private:
   using order = std::list<storage::row_id>;  // most recent first

@@ -9,15 +9,18 @@ namespace soda::server::bouts {
 namespace {
 
 struct replay_cancelled {};
+struct replay_too_large {};
 
 // The recorder, stopping the engine at the next frame once the server stops:
 // a limit-sized replay is seconds of CPU that nobody will receive.
 class cancellable_recorder : public soda::frame_sink {
  public:
-  explicit cancellable_recorder(const std::atomic<bool>& cancel) : cancel_(cancel) {}
+  cancellable_recorder(const std::atomic<bool>& cancel, std::size_t max_bytes)
+      : cancel_(cancel), max_bytes_(max_bytes) {}
   void begin(const soda::bout_setup& s) override { inner_.begin(s); }
   void frame(const soda::frame_view& v) override {
     if (cancel_.load(std::memory_order_relaxed)) throw replay_cancelled{};
+    if (inner_.bytes().size() > max_bytes_) throw replay_too_large{};
     inner_.frame(v);
   }
   void end(const soda::bout_result& r) override { inner_.end(r); }
@@ -25,6 +28,7 @@ class cancellable_recorder : public soda::frame_sink {
 
  private:
   const std::atomic<bool>& cancel_;
+  std::size_t max_bytes_;
   soda::replay_recorder inner_;
 };
 
@@ -88,7 +92,7 @@ void replay_service::compute(const storage::bout_record& bout, const std::atomic
   try {
     const auto left = models_.get(bout.spec.left_id);
     const auto right = models_.get(bout.spec.right_id);
-    cancellable_recorder recorder(cancel);
+    cancellable_recorder recorder(cancel, cache_.capacity());
     const auto result = play(bout.spec, *left, *right, &recorder);
     const auto hash = hash_hex(result.trajectory_hash);
     if (hash != bout.result->trajectory_hash) {
@@ -101,6 +105,10 @@ void replay_service::compute(const storage::bout_record& bout, const std::atomic
     auto bytes = std::make_shared<const std::vector<std::uint8_t>>(recorder.bytes());
     cache_.insert(bout.id, bytes);
     answer(bout.id, {std::move(bytes), std::nullopt, {}});
+  } catch (const replay_too_large&) {
+    answer(bout.id, {nullptr, replay_failure::too_large,
+                     "bout " + std::to_string(bout.id) + "'s replay is larger than the server's limit of " +
+                         std::to_string(cache_.capacity() >> 20) + " MiB (--replay-cache-mb)"});
   } catch (const replay_cancelled&) {
     answer(bout.id, {nullptr, replay_failure::stopping, "the server is stopping"});
   } catch (const std::exception& e) {

@@ -9,10 +9,11 @@
 // Distinct bouts wait in the replay queue (replay_queue), whose bound makes a
 // flood a 503 `busy` rather than a backlog; a stop answers 503 `stopping`.
 //
-// Memory: a replay is at most the size a limit-sized bout records (about
-// 93 MB for two limit-sized models over 600 s; docs/server.md), the cache
-// holds at least one such replay (config: at least 128 MiB), and each answer
-// shares the cached bytes instead of copying them.
+// Memory: a replay is at most the cache's capacity (at least 128 MiB; a bout
+// of two creatures at the loader's limits over 600 s records tens of MB,
+// docs/server.md): one that would be larger stops being recorded at that size
+// and is refused (`too_large`), so every replay served can be cached, and each
+// answer shares the cached bytes instead of copying them.
 #pragma once
 
 #include <functional>
@@ -35,6 +36,7 @@ enum class replay_failure {
   engine_changed,  // played by another engine version
   mismatch,        // the replay's hash differs from the stored one
   error,           // the models no longer load, or the engine threw
+  too_large,       // the replay would be larger than the cache holds
   busy,            // the replay queue is full: try again later
   stopping,        // the server is stopping
 };

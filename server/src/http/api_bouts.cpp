@@ -152,6 +152,9 @@ void api::get_replay(const request& req, const route_match& m, responder respond
                                      out.message));
         case f::error:
           return respond(error_reply(shape, status::internal_server_error, "internal", out.message));
+        case f::too_large:
+          return respond(error_reply(shape, status::internal_server_error, "replay_too_large",
+                                     out.message));
         case f::busy:
         case f::stopping: {
           const bool busy = *out.failure == f::busy;

@@ -1,16 +1,25 @@
 #include "http/http_session.hpp"
 
+#include <atomic>
+
 #include <boost/asio/dispatch.hpp>
 #include <boost/asio/post.hpp>
 #include <boost/beast/websocket.hpp>
 #include <spdlog/spdlog.h>
 
+#include "http/in_flight.hpp"
 #include "http/websocket_session.hpp"
 
 namespace soda::server::http {
 
 namespace beast = boost::beast;
 namespace net = boost::asio;
+
+namespace {
+std::atomic<int> in_flight{0};
+}  // namespace
+
+int requests_in_flight() { return in_flight.load(); }
 
 http_session::http_session(net::ip::tcp::socket&& socket, const api& routes, metrics& stats,
                            session_limits limits, edge_limits& edge,
@@ -84,9 +93,12 @@ void http_session::on_read(beast::error_code ec, std::size_t) {
     return;
   }
   auto self = shared_from_this();
+  in_flight.fetch_add(1);
   api_.handle(req_, match, [self](reply r) {
-    net::post(self->stream_.get_executor(),
-              [self, r = std::move(r)]() mutable { self->send(std::move(r)); });
+    net::post(self->stream_.get_executor(), [self, r = std::move(r)]() mutable {
+      self->send(std::move(r));
+      in_flight.fetch_sub(1);  // written or not, it is the socket's now
+    });
   });
 }
 

@@ -1,6 +1,6 @@
 // A Beast body over shared, immutable bytes: every answer with a cached replay
 // points at the one copy in the cache instead of copying it (a limit-sized
-// replay is about 93 MB).
+// replay is tens of MB).
 #pragma once
 
 #include <cstdint>

@@ -142,9 +142,9 @@ TEST_F(LimitsTest, ConnectionsBeyondTheAddressCapAre429AndTheRestAreServed) {
   // Five refused above, and any of the polls just now that came before the
   // server had seen the held ones close.
   const auto metrics = http_get(port, "/metrics").body;
-  const auto at = metrics.find("sodasumo_connections_refused_total ");
+  const auto at = metrics.find("\nsodasumo_connections_refused_total ");
   ASSERT_NE(at, std::string::npos);
-  EXPECT_GE(std::stoi(metrics.substr(at + 35)), 5);
+  EXPECT_GE(std::stoi(metrics.substr(at + 36)), 5);
 }
 
 TEST_F(LimitsTest, SlowLorisClientsHoldNothingOthersNeed) {

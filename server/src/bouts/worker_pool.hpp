@@ -1,8 +1,9 @@
 // The threads that play bouts. IO threads never do: they enqueue rows or post
-// jobs here. Each worker loops: run a posted job (replays) if there is one,
-// else claim the next queued bout from the store (by priority, then id), play
-// it and write its result; with nothing queued, book ladder matches; with
-// nothing to book, sleep until woken.
+// jobs here. Each worker loops: run a posted job (storing a broadcast bout's
+// result) if there is one, else claim the next queued bout from the store (by
+// priority, then id), play it and write its result; with nothing queued, book
+// ladder matches; with nothing to book, sleep until woken. Replays do not run
+// here but on their own threads (replay_queue.hpp), so they never delay a bout.
 //
 // stop() lets every worker finish the bout in its hands, so a graceful stop
 // never loses work; a bout interrupted by a crash goes back to the queue when
@@ -51,8 +52,8 @@ class worker_pool {
   void stop();
   // New rows in the queue.
   void wake();
-  // A CPU-bound job, run ahead of queued bouts. Jobs still waiting at stop()
-  // run on the stopping thread, so none is dropped.
+  // A short job (storing a result), run ahead of queued bouts. Jobs still
+  // waiting at stop() run on the stopping thread, so none is dropped.
   void post(std::function<void()> job);
   int running() const { return running_.load(); }
 

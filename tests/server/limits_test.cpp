@@ -218,6 +218,32 @@ TEST_F(LimitsTest, ABrowserOffersItsTokenAsASubprotocolAndOnlySodasumoIsEchoed) 
   EXPECT_EQ(head.find(token), std::string::npos) << head;
 }
 
+TEST_F(LimitsTest, BehindATrustedProxyTheForwardedAddressIsCountedAndElsewhereIgnored) {
+  auto c = config();
+  c.accounts_per_hour = 2;
+  c.trusted_proxy = "127.0.0.1";
+  start(std::move(c));
+  auto make = [&](const std::string& name, const std::string& forwarded) {
+    return http_post(port, "/api/accounts", nlohmann::json{{"name", name}}.dump(),
+                     {{"X-Forwarded-For", forwarded}});
+  };
+  // The proxy appends the client it saw; what the client claimed comes first.
+  EXPECT_EQ(make("a1", "10.0.0.1").status, 201u);
+  EXPECT_EQ(make("a2", "6.6.6.6, 10.0.0.1").status, 201u);
+  expect_rate_limited(make("a3", "10.0.0.1"));
+  EXPECT_EQ(make("b1", "10.0.0.2").status, 201u);
+  server.reset();
+
+  // Without a trusted proxy the header is anyone's to send: ignored.
+  temp_dir other;
+  auto plain = test_config(other.path() / "plain.db");
+  plain.accounts_per_hour = 2;
+  start(std::move(plain));
+  EXPECT_EQ(make("c1", "10.0.0.1").status, 201u);
+  EXPECT_EQ(make("c2", "10.0.0.2").status, 201u);
+  expect_rate_limited(make("c3", "10.0.0.3"));
+}
+
 TEST(RateLimiter, ABucketRefillsAtItsRateAndForgetsTheLeastRecentAddress) {
   using soda::server::http::client_address;
   using soda::server::http::rate_limiter;

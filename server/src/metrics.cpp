@@ -117,6 +117,10 @@ std::string metrics::render(const gauges& g) const {
                        handler_errors_[s][busy].load(std::memory_order_relaxed)));
     }
   }
+  line("# HELP sodasumo_connections_refused_total Connections refused for their address's cap.");
+  line("# TYPE sodasumo_connections_refused_total counter");
+  line(fmt::format("sodasumo_connections_refused_total {}",
+                   refused_connections_.load(std::memory_order_relaxed)));
   return out;
 }
 

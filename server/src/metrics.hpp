@@ -39,6 +39,8 @@ class metrics {
     handler_errors_[static_cast<std::size_t>(source)][busy ? 1 : 0].fetch_add(
         1, std::memory_order_relaxed);
   }
+  // A connection over its address's cap was answered 429 and closed.
+  void record_refused_connection() { refused_connections_.fetch_add(1, std::memory_order_relaxed); }
 
   struct gauges {
     int queue_depth = 0;
@@ -71,6 +73,7 @@ class metrics {
   static constexpr std::array<std::string_view, 4> failure_sources = {"http", "websocket", "worker",
                                                                       "io"};
   std::array<std::array<std::atomic<std::uint64_t>, 2>, failure_sources.size()> handler_errors_{};
+  std::atomic<std::uint64_t> refused_connections_{0};
 };
 
 }  // namespace soda::server

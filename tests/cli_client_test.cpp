@@ -299,36 +299,170 @@ TEST(ClientFormat, TablesAlignByCodePoints) {
             "100  bob\n");
 }
 
+// Shaped exactly like /work/LADDER_CONTRACT.md (docs/openapi.yaml).
+json progress_object(int played, int possible, int wanted, const char* state, int failed = 0) {
+  return {{"state", state},          {"active_models", 27},         {"pairings_possible", possible},
+          {"pairings_played", played}, {"pairings_failed", failed}, {"pairings_wanted", wanted},
+          {"round_robin_limit", 64}, {"ruleset", "arena"},        {"seconds", 60},
+          {"engine_version", "2026.12-1"}};
+}
+
+json ladder_entry(int rank, int id, const std::string& name, const std::string& owner, double rating, double uncertainty,
+                  int wins, int draws, int losses, bool provisional, int stale) {
+  return {{"rank", rank},
+          {"model", {{"id", id}, {"name", name}, {"owner", {{"id", 1}, {"name", owner}}}}},
+          {"rating", rating},
+          {"uncertainty", uncertainty},
+          {"facts", wins + draws + losses},
+          {"wins", wins},
+          {"draws", draws},
+          {"losses", losses},
+          {"provisional", provisional},
+          {"stale_facts", stale}};
+}
+
 TEST(ClientFormat, Ladder) {
   const json page = {{"ladder",
-                      {{{"rank", 1},
-                        {"model", {{"id", 7}, {"name", "climber"}, {"owner", {{"id", 1}, {"name", "alice"}}}}},
-                        {"rating", 1612.34},
-                        {"deviation", 80.1},
-                        {"matches", 12},
-                        {"wins", 8},
-                        {"draws", 1},
-                        {"losses", 3},
-                        {"provisional", false}},
-                       {{"rank", 2},
-                        {"model", {{"id", 9}, {"name", "car"}, {"owner", {{"id", 2}, {"name", "bob"}}}}},
-                        {"rating", 987.0},
-                        {"deviation", 250.0},
-                        {"matches", 2},
-                        {"wins", 0},
-                        {"draws", 0},
-                        {"losses", 2},
-                        {"provisional", true}}}},
-                     {"total", 60},
+                      {ladder_entry(1, 3, "bulldozer", "house", 1712.44, 61.0, 20, 2, 4, false, 0),
+                       ladder_entry(2, 9, "car", "bob", 987.0, 250.0, 0, 0, 2, true, 0),
+                       ladder_entry(3, 5, "caterpillar", "house", 1490.2, 80.0, 10, 3, 13, false, 2)}},
+                     {"total", 27},
                      {"offset", 0},
-                     {"limit", 2}};
+                     {"limit", 3},
+                     {"generation", 812},
+                     {"progress", progress_object(120, 351, 231, "busy")}};
   EXPECT_EQ(cli::format_ladder(page),
-            "RANK           RATING  MATCHES  W-D-L  NAME     OWNER\n"
-            "   1  1612.3 ±  80.1        12  8-1-3  climber  alice\n"
-            "   2   987.0 ± 250.0*        2  0-0-2  car      bob\n"
-            "* provisional: the rating is still settling\n"
-            "showing 1-2 of 60; --offset 2 for more\n");
+            "RANK  RATING           FACTS    W-D-L  NAME         OWNER\n"
+            "   1  1712.4 ±  61.0      26   20-2-4  bulldozer    house\n"
+            "   2   987.0 ± 250.0*      2    0-0-2  car          bob\n"
+            "   3  1490.2 ±  80.0~     26  10-3-13  caterpillar  house\n"
+            "* provisional: too few facts yet for the rating to settle\n"
+            "~ some of its facts are from an older engine version and wait to be replayed\n"
+            "showing 1-3 of 27; --offset 3 for more\n"
+            "ladder (arena, 60 s): 120 of 351 pairings played, 231 wanted, busy\n");
   EXPECT_EQ(cli::format_ladder({{"ladder", json::array()}, {"total", 0}}), "the ladder is empty\n");
+  // A server from before the facts: `deviation` and `matches` stand in.
+  const json old = {{"ladder",
+                     {{{"rank", 1},
+                       {"model", {{"id", 7}, {"name", "climber"}, {"owner", {{"id", 1}, {"name", "alice"}}}}},
+                       {"rating", 1612.34},
+                       {"deviation", 80.1},
+                       {"matches", 12},
+                       {"wins", 8},
+                       {"draws", 1},
+                       {"losses", 3},
+                       {"provisional", false}}}},
+                    {"total", 1}};
+  EXPECT_EQ(cli::format_ladder(old),
+            "RANK  RATING          FACTS  W-D-L  NAME     OWNER\n"
+            "   1  1612.3 ±  80.1     12  8-1-3  climber  alice\n");
+}
+
+TEST(ClientFormat, LadderProgress) {
+  EXPECT_EQ(cli::format_ladder_progress(progress_object(351, 351, 0, "idle")),
+            "ladder (arena, 60 s): all 351 pairings played, none wanted, idle\n");
+  EXPECT_EQ(cli::format_ladder_progress(progress_object(340, 351, 9, "busy", 2)),
+            "ladder (arena, 60 s): 340 of 351 pairings played, 9 wanted, 2 failed, busy\n");
+  json one = progress_object(0, 0, 0, "idle");
+  one["active_models"] = 1;
+  EXPECT_EQ(cli::format_ladder_progress(one), "ladder (arena, 60 s): no pairings yet (1 active model), idle\n");
+  // The empty ladder still says what the matchmaker is doing.
+  EXPECT_EQ(cli::format_ladder({{"ladder", json::array()}, {"total", 0}, {"progress", one}}),
+            "the ladder is empty\nladder (arena, 60 s): no pairings yet (1 active model), idle\n");
+}
+
+json matrix_cell(int match, double outcome, int points, double expected) {
+  return {{"match", match}, {"outcome", outcome}, {"points", points}, {"expected", expected}};
+}
+
+TEST(ClientFormat, LadderMatrix) {
+  const json m = {{"models",
+                   {{{"id", 3}, {"name", "bulldozer"}, {"rating", 1712.4}, {"uncertainty", 61.0}},
+                    {{"id", 5}, {"name", "caterpillar"}, {"rating", 1490.2}, {"uncertainty", 70.0}},
+                    {{"id", 9}, {"name", "a_very_long_model_name_indeed"}, {"rating", 1400.0}, {"uncertainty", 90.0}}}},
+                  {"cells",
+                   {{nullptr, matrix_cell(17, 1, 40, 0.83), matrix_cell(18, 0, 10, 0.9)},
+                    {matrix_cell(17, 0, 10, 0.17), nullptr, matrix_cell(19, 0.5, 25, 0.6)},
+                    {matrix_cell(18, 1, 40, 0.1), matrix_cell(19, 0.5, 25, 0.4), nullptr}}}};
+  EXPECT_EQ(cli::format_ladder_matrix(m),
+            "head to head of the top 3, each row against each column:\n"
+            "W win, D draw, L loss, . not played; ! an upset (against the fit's expectation)\n"
+            "                    1  2  3\n"
+            "1  bulldozer        -  W  L!\n"
+            "2  caterpillar      L  -  D\n"
+            "3  a_very_long_mo…  W! D  -\n"
+            "3 of 3 pairings among them played\n");
+}
+
+TEST(ClientFormat, ModelFacts) {
+  auto fact = [](int match, const std::string& opponent, double opp_rating, int left, int right, const char* outcome,
+                 double expected, double surprise, bool stale) {
+    return json{{"match", match},
+                {"opponent", {{"id", match + 100}, {"name", opponent}, {"rating", opp_rating}}},
+                {"legs",
+                 {{{"bout", 2 * match}, {"side", "left"}, {"score", left}},
+                  {{"bout", 2 * match + 1}, {"side", "right"}, {"score", right}}}},
+                {"points", std::string(outcome) == "win" ? 40 : std::string(outcome) == "draw" ? 25 : 10},
+                {"outcome", outcome},
+                {"expected", expected},
+                {"surprise", surprise},
+                {"engine_version", "2026.12-1"},
+                {"stale", stale},
+                {"finished", "2026-12-17T04:00:00.000Z"}};
+  };
+  const json w = fact(17, "caterpillar", 1490.2, 25, 15, "win", 0.83, 0.17, false);
+  const json d = fact(12, "inchworm", 1601.0, 0, -3, "draw", 0.41, 0.09, true);
+  const json l = fact(9, "box_trotter", 1210.6, -30, 2, "loss", 0.71, -0.71, false);
+  const json f = {{"model", {{"id", 3}, {"name", "bulldozer"}, {"rating", 1712.4}, {"uncertainty", 61.0}}},
+                  {"facts", {w, d, l}},
+                  {"best_wins", {w}},
+                  {"worst_losses", {l}},
+                  {"history",
+                   {{{"match", 9}, {"finished", "2026-12-17T03:00:00.000Z"}, {"rating", 1480.0}, {"uncertainty", 200.0}},
+                    {{"match", 12}, {"finished", "2026-12-17T03:30:00.000Z"}, {"rating", 1560.5}, {"uncertainty", 120.0}},
+                    {{"match", 17}, {"finished", "2026-12-17T04:00:00.000Z"}, {"rating", 1712.4}, {"uncertainty", 61.0}}}}};
+  EXPECT_EQ(cli::format_model_facts(f),
+            "ladder facts (3, newest first; LEFT, RIGHT: its score playing on that side):\n"
+            "MATCH  OPPONENT     RATING  LEFT  RIGHT  PTS  RESULT  EXPECTED  SURPRISE\n"
+            "   17  caterpillar    1490   +25    +15   40  win         0.83     +0.17\n"
+            "   12  inchworm       1601     0     -3   25  draw~       0.41     +0.09\n"
+            "    9  box_trotter    1211   -30     +2   10  loss        0.71     -0.71\n"
+            "~ from an older engine version: it will be replayed\n"
+            "best wins (over the highest-rated):\n"
+            "  beat caterpillar (1490): 40 points, expected 0.83, match 17\n"
+            "worst losses (to the lowest-rated):\n"
+            "  lost to box_trotter (1211): 10 points, expected 0.71, match 9\n"
+            "rating history (after each of its 3 facts, oldest first):\n"
+            "  ▁▃█\n"
+            "  from 1480.0 ± 200.0 to 1712.4 ± 61.0\n"
+            "  lowest 1480.0 (after match 9), highest 1712.4 (after match 17)\n");
+  EXPECT_EQ(cli::format_model_facts({{"model", f["model"]}, {"facts", json::array()}, {"history", json::array()}}),
+            "no ladder facts yet\n");
+  // Every line fits 80 columns.
+  std::istringstream lines(cli::format_model_facts(f));
+  for (std::string line; std::getline(lines, line);) EXPECT_LE(cli::display_width(line), 80u) << line;
+}
+
+TEST(ClientFormat, AWideMatrixFitsEightyColumns) {
+  json m = {{"models", json::array()}, {"cells", json::array()}};
+  const int n = 64;
+  for (int i = 0; i < n; ++i) m["models"].push_back({{"id", i + 1}, {"name", "model_with_a_long_name_" + std::to_string(i)}});
+  for (int i = 0; i < n; ++i) {
+    json row = json::array();
+    for (int j = 0; j < n; ++j) row.push_back(i == j ? json(nullptr) : matrix_cell(1, i < j ? 1 : 0, 40, 0.5));
+    m["cells"].push_back(row);
+  }
+  m["cells"][0][1] = matrix_cell(1, 1, 40, 0.2);  // an upset: lower case
+  const auto text = cli::format_ladder_matrix(m);
+  std::istringstream lines(text);
+  std::vector<std::string> all;
+  for (std::string line; std::getline(lines, line);) {
+    EXPECT_LE(cli::display_width(line), 80u) << line;
+    all.push_back(line);
+  }
+  ASSERT_EQ(all.size(), 2u + 2u + n + 1u);
+  EXPECT_EQ(all[4].substr(0, 22), " 1 model_with_… -wWW");
+  EXPECT_EQ(all.back(), "2016 of 2016 pairings among them played");
 }
 
 TEST(ClientFormat, ModelsAndBouts) {
@@ -621,6 +755,8 @@ TEST_F(Client, LadderModelsAndRetire) {
       m["recent_bouts"] = {done_bout(123)};
       return json_answer(200, m);
     }
+    // A server from before the ladder's facts.
+    if (s.target == "/api/models/7/facts") return error_answer(404, "not_found", "There is no such route.");
     if (s.method == "POST" && s.target == "/api/models/7/retire") {
       json m = model_object(7, "climber");
       m["retired"] = true;
@@ -649,6 +785,48 @@ TEST_F(Client, LadderModelsAndRetire) {
   r = sodasumo({"ladder", "--offset", "5", "--server", server.url()});
   EXPECT_EQ(r.code, cli::server_error);
   EXPECT_EQ(r.err, "sodasumo: the server at " + server.url() + " answered 500 Internal Server Error.\n");
+}
+
+TEST_F(Client, LadderMatrixAndModelFacts) {
+  const json facts = {{"model", {{"id", 7}, {"name", "climber"}, {"rating", 1612.3}, {"uncertainty", 80.1}}},
+                      {"facts",
+                       {{{"match", 4},
+                         {"opponent", {{"id", 9}, {"name", "car"}, {"rating", 1390.0}}},
+                         {"legs",
+                          {{{"bout", 7}, {"side", "left"}, {"score", 12}}, {{"bout", 8}, {"side", "right"}, {"score", 3}}}},
+                         {"points", 40},
+                         {"outcome", "win"},
+                         {"expected", 0.77},
+                         {"surprise", 0.23},
+                         {"engine_version", "e1"},
+                         {"stale", false},
+                         {"finished", "2026-12-17T04:00:00.000Z"}}}},
+                      {"best_wins", json::array()},
+                      {"worst_losses", json::array()},
+                      {"history", {{{"match", 4}, {"finished", "2026-12-17T04:00:00.000Z"}, {"rating", 1612.3}, {"uncertainty", 80.1}}}}};
+  fake_server server([&](const seen& s) {
+    if (s.target == "/api/ladder/matrix?top=2")
+      return json_answer(200, {{"models", {{{"id", 7}, {"name", "climber"}}, {{"id", 9}, {"name", "car"}}}},
+                               {"cells", {{nullptr, matrix_cell(4, 1, 40, 0.77)}, {matrix_cell(4, 0, 10, 0.23), nullptr}}}});
+    if (s.target == "/api/models/7") return json_answer(200, model_object(7, "climber"));
+    if (s.target == "/api/models/7/facts") return json_answer(200, facts);
+    return canned{500, "oops", "text/plain", {}, false};
+  });
+  auto r = sodasumo({"ladder", "--matrix", "--top", "2", "--server", server.url()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("1  climber  -  W\n2  car      L  -\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("1 of 1 pairings among them played"), std::string::npos) << r.out;
+  r = sodasumo({"models", "7", "--server", server.url()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("model 7: climber by alice"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("    4  car         1390   +12     +3   40  win         0.77     +0.23"), std::string::npos) << r.out;
+  r = sodasumo({"models", "7", "--json", "--server", server.url()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(json::parse(r.out)["ladder_facts"], facts);
+  r = sodasumo({"ladder", "--top", "5", "--server", server.url()});
+  EXPECT_EQ(r.code, cli::usage) << r.out;
+  r = sodasumo({"ladder", "--matrix", "--top", "65", "--server", server.url()});
+  EXPECT_EQ(r.code, cli::usage) << r.out;
 }
 
 TEST_F(Client, ReplayDownloadsTheBinaryFile) {

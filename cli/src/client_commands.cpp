@@ -63,20 +63,10 @@ std::string record(const json& j) {
 // Fixed widths so the ± lines up down a column for every realistic rating.
 std::string rating_cell(const json& j) {
   char buf[96];
-  std::snprintf(buf, sizeof buf, "%6.1f ± %5.1f", j.at("rating").get<double>(), j.at("deviation").get<double>());
+  const double spread = j.contains("uncertainty") && j["uncertainty"].is_number() ? j["uncertainty"].get<double>()
+                                                                                  : j.at("deviation").get<double>();
+  std::snprintf(buf, sizeof buf, "%6.1f ± %5.1f", j.at("rating").get<double>(), spread);
   return buf;
-}
-
-// "showing 51-100 of 230; --offset 100 for more", or "" when all are shown.
-std::string page_footer(const json& page, std::size_t shown) {
-  const auto total = page.value("total", std::int64_t{0});
-  const auto offset = page.value("offset", std::int64_t{0});
-  const auto end = offset + static_cast<std::int64_t>(shown);
-  if (offset == 0 && end >= total) return "";
-  std::string s = "showing " + std::to_string(shown ? offset + 1 : offset) + "-" + std::to_string(end) + " of " +
-                  std::to_string(total);
-  if (end < total) s += "; --offset " + std::to_string(end) + " for more";
-  return s + "\n";
 }
 
 class session {
@@ -277,6 +267,8 @@ struct list_options {
   std::string id;  // models only: one model in detail
   int offset = 0;
   int limit = 50;
+  bool matrix = false;  // ladder only: the head-to-head of the top `top`
+  int top = 16;
 };
 
 std::string page_query(const list_options& o) {
@@ -285,18 +277,33 @@ std::string page_query(const list_options& o) {
 
 int run_models(const list_options& o, context& ctx) {
   session s(o.remote);
-  const json j = o.id.empty() ? s.get_json("/api/models" + page_query(o))
-                              : s.get_json("/api/models/" + std::to_string(id_argument(o.id, "model")));
-  if (o.remote.json) print_json(ctx, j);
-  else *ctx.out << (o.id.empty() ? format_models(j) : format_model(j));
+  if (o.id.empty()) {
+    const json j = s.get_json("/api/models" + page_query(o));
+    if (o.remote.json) print_json(ctx, j);
+    else *ctx.out << format_models(j);
+    return ok;
+  }
+  const std::string path = "/api/models/" + std::to_string(id_argument(o.id, "model"));
+  json model = s.get_json(path);
+  // A server from before the ladder's facts answers 404 here for a model it
+  // has just shown: that model is then shown without them.
+  json facts = nullptr;
+  if (const auto r = s.http().get(path + "/facts"); r.status != 404) facts = s.expect(r);
+  if (o.remote.json) {
+    if (!facts.is_null()) model["ladder_facts"] = facts;
+    print_json(ctx, model);
+  } else {
+    *ctx.out << format_model(model, facts);
+  }
   return ok;
 }
 
 int run_ladder(const list_options& o, context& ctx) {
   session s(o.remote);
-  const json j = s.get_json("/api/ladder" + page_query(o));
+  const json j = o.matrix ? s.get_json("/api/ladder/matrix?top=" + std::to_string(o.top))
+                          : s.get_json("/api/ladder" + page_query(o));
   if (o.remote.json) print_json(ctx, j);
-  else *ctx.out << format_ladder(j);
+  else *ctx.out << (o.matrix ? format_ladder_matrix(j) : format_ladder(j));
   return ok;
 }
 
@@ -389,12 +396,6 @@ int run_retire(const retire_options& o, context& ctx) {
 
 // ---- formatting helpers -------------------------------------------------------
 
-std::size_t display_width(const std::string& s) {
-  // Count UTF-8 lead bytes: continuation bytes are 10xxxxxx.
-  return static_cast<std::size_t>(
-      std::count_if(s.begin(), s.end(), [](char c) { return (static_cast<unsigned char>(c) & 0xC0) != 0x80; }));
-}
-
 std::string owner_name(const json& m) {
   const auto it = m.find("owner");
   return it != m.end() && it->is_object() ? text_of(*it, "name") : "";
@@ -430,6 +431,24 @@ std::string outcome_cell(const json& b) {
 }  // namespace
 
 // ---- shared with the other commands and the tests -------------------------------
+
+std::size_t display_width(const std::string& s) {
+  // Count UTF-8 lead bytes: continuation bytes are 10xxxxxx.
+  return static_cast<std::size_t>(
+      std::count_if(s.begin(), s.end(), [](char c) { return (static_cast<unsigned char>(c) & 0xC0) != 0x80; }));
+}
+
+// "showing 51-100 of 230; --offset 100 for more", or "" when all are shown.
+std::string page_footer(const nlohmann::json& page, std::size_t shown) {
+  const auto total = page.value("total", std::int64_t{0});
+  const auto offset = page.value("offset", std::int64_t{0});
+  const auto end = offset + static_cast<std::int64_t>(shown);
+  if (offset == 0 && end >= total) return "";
+  std::string s = "showing " + std::to_string(shown ? offset + 1 : offset) + "-" + std::to_string(end) + " of " +
+                  std::to_string(total);
+  if (end < total) s += "; --offset " + std::to_string(end) + " for more";
+  return s + "\n";
+}
 
 void add_server_option(CLI::App* cmd, remote_options& o, context& ctx) {
   o.top_server = &ctx.server;
@@ -518,24 +537,6 @@ std::string format_table(const std::vector<column>& columns, const std::vector<s
   return out;
 }
 
-std::string format_ladder(const json& page) {
-  const auto& entries = page.at("ladder");
-  if (entries.empty()) return "the ladder is empty\n";
-  std::vector<std::vector<std::string>> rows;
-  bool any_provisional = false;
-  for (const auto& e : entries) {
-    const bool provisional = e.value("provisional", false);
-    any_provisional = any_provisional || provisional;
-    const json& m = e.at("model");
-    rows.push_back({text_of(e, "rank"), rating_cell(e) + (provisional ? "*" : " "), text_of(e, "matches"), record(e),
-                    text_of(m, "name"), owner_name(m)});
-  }
-  std::string out = format_table(
-      {{"RANK", true}, {"RATING", true}, {"MATCHES", true}, {"W-D-L", true}, {"NAME", false}, {"OWNER", false}}, rows);
-  if (any_provisional) out += "* provisional: the rating is still settling\n";
-  return out + page_footer(page, entries.size());
-}
-
 std::string format_models(const json& page) {
   const auto& models = page.at("models");
   if (models.empty()) return "no models\n";
@@ -561,18 +562,22 @@ std::string format_models(const json& page) {
          page_footer(page, models.size());
 }
 
-std::string format_model(const json& m) {
+std::string format_model(const json& m, const json& facts) {
   std::string out = "model " + text_of(m, "id") + ": " + text_of(m, "name") + " by " + owner_name(m) +
                     (m.value("retired", false) ? " (retired)" : "") + "\n";
   out += "  size      " + text_of(m, "masses") + " masses, " + text_of(m, "springs") + " springs, " +
          text_of(m, "muscles") + " muscles\n";
-  out += "  rating    " + rating_cell(m) + ", volatility " + fixed(m.value("volatility", 0.0), 3);
+  out += "  rating    " + rating_cell(m);
+  if (const auto v = m.find("volatility"); v != m.end() && v->is_number()) out += ", volatility " + fixed(v->get<double>(), 3);
   const std::string rank = text_of(m, "rank");
   out += rank.empty() ? ", unranked\n" : ", rank " + rank + "\n";
-  out += "  record    " + text_of(m, "matches") + " matches, " + record(m) + " (W-D-L)";
+  const bool by_facts = m.contains("facts") && m["facts"].is_number();
+  out += "  record    " + text_of(m, by_facts ? "facts" : "matches") + (by_facts ? " facts, " : " matches, ") + record(m) +
+         " (W-D-L)";
   if (const auto left = m.value("placement_remaining", 0); left > 0)
     out += ", " + std::to_string(left) + " placement bouts to go";
   out += "\n  uploaded  " + text_of(m, "created") + "\n  hash      " + text_of(m, "hash") + "\n";
+  if (facts.is_object()) out += format_model_facts(facts);
   const auto it = m.find("recent_bouts");
   if (it != m.end() && it->is_array() && !it->empty()) {
     std::vector<std::vector<std::string>> rows;
@@ -684,9 +689,15 @@ void add_client_commands(CLI::App& app, context& ctx) {
   });
 
   auto ladder = std::make_shared<list_options>();
-  CLI::App* l = app.add_subcommand("ladder", "Show the ladder: rank, rating, record, name, owner");
-  l->add_option("--offset", ladder->offset, "Skip this many")->check(CLI::NonNegativeNumber)->capture_default_str();
-  l->add_option("--limit", ladder->limit, "Show at most this many")->check(CLI::Range(1, 200))->capture_default_str();
+  CLI::App* l = app.add_subcommand("ladder", "Show the ladder: rank, rating, record, name, owner, progress");
+  auto* offset = l->add_option("--offset", ladder->offset, "Skip this many")->check(CLI::NonNegativeNumber)->capture_default_str();
+  auto* limit = l->add_option("--limit", ladder->limit, "Show at most this many")->check(CLI::Range(1, 200))->capture_default_str();
+  auto* matrix = l->add_flag("--matrix", ladder->matrix, "Show the head-to-head matrix of the top models instead");
+  matrix->excludes(offset)->excludes(limit);
+  l->add_option("--top", ladder->top, "With --matrix: how many of the top models")
+      ->check(CLI::Range(2, 64))
+      ->capture_default_str()
+      ->needs(matrix);
   add_server_option(l, ladder->remote, ctx);
   l->callback([ladder, &ctx] {
     ctx.action = [ladder, &ctx] { return guarded(ladder->remote, [&] { return run_ladder(*ladder, ctx); }); };

@@ -15,6 +15,7 @@
 #include "commands.hpp"
 #include "files.hpp"
 #include "http_client.hpp"
+#include "ladder_format.hpp"
 
 namespace soda::cli {
 
@@ -63,9 +64,16 @@ struct column {
 // names and "±" are not ASCII), two spaces apart, no trailing blanks.
 std::string format_table(const std::vector<column>& columns, const std::vector<std::vector<std::string>>& rows);
 
-std::string format_ladder(const nlohmann::json& page);  // GET /api/ladder
+// The width of a UTF-8 string in code points (what format_table aligns by).
+std::size_t display_width(const std::string& s);
+
+// "showing 51-100 of 230; --offset 100 for more\n" for a page of `shown`
+// items, or "" when the page holds them all.
+std::string page_footer(const nlohmann::json& page, std::size_t shown);
+
 std::string format_models(const nlohmann::json& page);  // GET /api/models
-std::string format_model(const nlohmann::json& model);  // GET /api/models/{id}
+// GET /api/models/{id}; `facts`, when not null, is its GET /api/models/{id}/facts.
+std::string format_model(const nlohmann::json& model, const nlohmann::json& facts = nullptr);
 std::string format_bout(const nlohmann::json& bout);    // GET /api/bouts/{id}
 
 }  // namespace soda::cli

@@ -166,6 +166,7 @@ describe("web client in Chromium", { concurrency: false }, () => {
     assert.ok(blank > 100, "the creature is drawn");
     await page.waitForSelector("svg.rating-chart polyline");
     await page.waitForSelector("table.bouts tbody tr");
+    assert.doesNotMatch(await page.textContent("main"), /null|undefined|NaN/, "no placeholder leaks into the page");
     const href = await page.getAttribute("a[download]", "href");
     assert.equal(href, `/api/models/${m.id}/xml`);
     const xml = await page.evaluate((u) => fetch(u).then((r) => r.text()), href);

@@ -1,6 +1,9 @@
-// A model: its drawing, parameters, rating over time, recent bouts, XML download and a challenge.
+// A model: its drawing, parameters, rating history with its ± uncertainty band, its ladder facts
+// (GET /api/models/{id}/facts: every match with both legs, points, outcome, the fit's expected
+// score and the surprise), best wins and worst losses, recent bouts, XML download and a challenge.
 
 import { h, clear, fmt, describeResult, outcomeFor, poller } from "../util.js";
+import { historyChart } from "../charts.js";
 import { api, account, ApiError } from "../api.js";
 import { loadModel, drawModel, fitCanvas } from "../draw.js";
 import { accountBox } from "../account.js";
@@ -8,9 +11,9 @@ import { navigate } from "../router.js";
 
 export async function render(main, params) {
   const id = Number(params.id);
-  let model;
+  let model, facts;
   try {
-    model = await api.model(id);
+    [model, facts] = await Promise.all([api.model(id), loadFacts(id)]);
   } catch (e) {
     clear(main).append(h("h1", {}, "Model not found"), h("p", { class: "form-error" }, e.message));
     return;
@@ -21,7 +24,10 @@ export async function render(main, params) {
   const comment = h("p", { class: "comment" });
   const chart = h("div", { class: "chart" });
   const bouts = h("div", { class: "table-wrap" });
-  clear(main).append(
+  const factsBox = h("div");
+  const bestBox = h("div", { class: "best-worst" });
+  // Node.append would print a left-out section (null) as "null".
+  clear(main).append(...[
     h("div", { class: "page-head" },
       h("h1", {}, model.name, model.retired ? h("span", { class: "badge" }, "retired") : null),
       h("p", { class: "muted" }, `#${model.id} by ${model.owner?.name ?? "?"} · uploaded ${fmt.date(model.created)}`)),
@@ -35,19 +41,27 @@ export async function render(main, params) {
         h("a", { class: "btn secondary", href: `/api/models/${id}/xml`, download: `${safeName(model.name)}.xml` }, "Download XML")),
       h("section", { class: "card", "aria-labelledby": "stats-title" },
         h("h2", { id: "stats-title" }, "Rating"),
-        h("p", { class: "big-rating" }, fmt.rating(model.rating), " ", h("span", { class: "dev" }, fmt.dev(model.deviation)),
+        h("p", { class: "big-rating" }, fmt.rating(facts?.model?.rating ?? model.rating), " ",
+          h("span", { class: "dev", title: "one standard deviation of the rating" }, fmt.dev(facts?.model?.uncertainty ?? model.uncertainty ?? model.deviation)),
           model.rank ? h("span", { class: "rank" }, ` · rank ${model.rank}`) : null),
-        h("p", {}, `${model.matches} matches · ${model.wins} won, ${model.draws} drawn, ${model.losses} lost`,
+        h("p", {}, `${model.facts ?? model.matches} ${facts ? "facts" : "matches"} · ${model.wins} won, ${model.draws} drawn, ${model.losses} lost`,
           model.placement_remaining ? ` · ${model.placement_remaining} placement matches to play` : ""),
         paramsList)),
-    h("section", { class: "card", "aria-labelledby": "chart-title" }, h("h2", { id: "chart-title" }, "Rating over time"), chart),
+    h("section", { class: "card", "aria-labelledby": "chart-title" }, h("h2", { id: "chart-title" }, "Rating history"), chart),
+    facts ? h("section", { class: "card", "aria-labelledby": "best-title" }, h("h2", { id: "best-title", class: "sr-only" }, "Best wins and worst losses"), bestBox) : null,
+    facts ? h("section", { class: "card", "aria-labelledby": "facts-title" }, h("h2", { id: "facts-title" }, "Ladder facts"),
+      h("p", { class: "muted small" }, "One fact per opponent: a match of two bouts, one on each side. ",
+        h("abbr", { title: "the rating fit's expected score for this model: win 1, draw 0.5, loss 0" }, "Expected"), " is what the rating fit predicts, ",
+        h("abbr", { title: "the actual score (1, 0.5, 0) minus the expected one" }, "surprise"), " how far the result was from it."),
+      factsBox) : null,
     h("section", { class: "card", "aria-labelledby": "bouts-title" }, h("h2", { id: "bouts-title" }, "Recent bouts"), bouts),
-    challengeSection(model));
+    challengeSection(model)].filter(Boolean));
 
   const counts = [["Masses", model.masses], ["Springs", model.springs], ["Muscles", model.muscles]];
   fillParams(paramsList, counts, null);
-  renderChart(chart, model);
+  renderChart(chart, model, facts);
   renderBouts(bouts, model.recent_bouts || [], id);
+  if (facts) { renderFacts(factsBox, facts); renderBestWorst(bestBox, facts); }
 
   let parsed = null;
   const redraw = () => {
@@ -59,11 +73,11 @@ export async function render(main, params) {
     ctx.clearRect(0, 0, w, hh);
     drawModel(ctx, parsed, w, hh, { pad: 16, ground: true });
   };
-  let latest = model, chartWidth = chart.clientWidth;
+  let latest = model, latestFacts = facts, chartWidth = chart.clientWidth;
   const ro = new ResizeObserver(() => {
     redraw();
     // The chart is drawn in units of its box's width: redraw it when that changed a lot.
-    if (Math.abs(chart.clientWidth - chartWidth) > 60) { chartWidth = chart.clientWidth; renderChart(chart, latest); }
+    if (Math.abs(chart.clientWidth - chartWidth) > 60) { chartWidth = chart.clientWidth; renderChart(chart, latest, latestFacts); }
   });
   ro.observe(canvas.parentElement);
   ro.observe(chart);
@@ -76,10 +90,15 @@ export async function render(main, params) {
     comment.textContent = `Could not draw the model: ${e.message}`;
   }
   const stop = poller(async () => {
-    const fresh = await api.model(id);
+    const [fresh, freshFacts] = await Promise.all([api.model(id), facts ? loadFacts(id) : null]);
     latest = fresh;
     renderBouts(bouts, fresh.recent_bouts || [], id);
-    renderChart(chart, fresh);
+    if (freshFacts && JSON.stringify(freshFacts) !== JSON.stringify(latestFacts)) {
+      latestFacts = freshFacts;
+      renderFacts(factsBox, freshFacts);
+      renderBestWorst(bestBox, freshFacts);
+    }
+    renderChart(chart, fresh, latestFacts);
   }, 10000);
   return () => { ro.disconnect(); stop(); };
 }
@@ -97,52 +116,97 @@ function fillParams(dl, counts, parsed) {
   for (const [k, v] of rows) dl.append(h("div", {}, h("dt", {}, k), h("dd", {}, String(v))));
 }
 
-/** An SVG line of rating_after over the model's matches (oldest first), with the deviation band. */
-function renderChart(box, model) {
+/** GET /api/models/{id}/facts, or null from a server without the ladder's facts (404). */
+async function loadFacts(id) {
+  try { return await api.facts(id); } catch (e) { if (e.status === 404) return null; throw e; }
+}
+
+/**
+ * The rating history: after each fact (with its uncertainty band) from /facts, else, from a server
+ * without them, after each of the latest matches of `matches_history`.
+ */
+function renderChart(box, model, facts) {
   clear(box);
+  const width = box.clientWidth;
+  if (facts) {
+    const hist = facts.history || [];
+    if (!hist.length) { box.append(h("p", { class: "muted" }, "No ladder facts yet.")); return; }
+    const byMatch = new Map((facts.facts || []).map((f) => [f.match, f]));
+    const points = hist.map((p) => {
+      const f = byMatch.get(p.match);
+      const what = f ? `${f.outcome} vs ${f.opponent?.name ?? "?"} (${f.points} points)` : `match ${p.match}`;
+      return { rating: p.rating, uncertainty: p.uncertainty, cls: f ? f.outcome : "",
+        title: `${what}: rating ${fmt.rating(p.rating)} ${fmt.dev(p.uncertainty)}` };
+    });
+    box.append(historyChart(points, width, { caption: `${hist.length} ${hist.length === 1 ? "fact" : "facts"}` }));
+    return;
+  }
   const hist = (model.matches_history || []).slice().reverse();
   if (!hist.length) { box.append(h("p", { class: "muted" }, "No rated matches yet.")); return; }
-  // The API sends the latest 100 matches: start from the initial 1500 ± 350 only when that is all.
+  const points = hist.map((m) => ({ rating: m.rating_after, uncertainty: m.deviation_after ?? 0, cls: m.result,
+    title: `${m.kind} match ${m.id} vs #${m.opponent}: ${m.result}, rating ${fmt.rating(m.rating_after)}` }));
   const complete = typeof model.matches !== "number" || model.matches <= hist.length;
-  const pts = (complete ? [{ r: hist[0].rating_before ?? 1500, d: 350, m: null }] : []).concat(
-    hist.map((m) => ({ r: m.rating_after, d: m.deviation_after ?? 0, m })));
-  // The chart's own units follow the box's width, so its labels keep their size on a phone.
-  const W = Math.round(Math.max(300, Math.min(900, box.clientWidth || 640))), H = W < 500 ? 180 : 220;
-  const padL = 44, padR = 10, padT = 10, padB = 24;
-  let lo = Infinity, hi = -Infinity;
-  for (const p of pts) { lo = Math.min(lo, p.r - Math.min(p.d, 150)); hi = Math.max(hi, p.r + Math.min(p.d, 150)); }
-  if (hi - lo < 50) { const c = (hi + lo) / 2; lo = c - 25; hi = c + 25; }
-  const X = (i) => padL + (i / Math.max(1, pts.length - 1)) * (W - padL - padR);
-  const Y = (r) => padT + (1 - (r - lo) / (hi - lo)) * (H - padT - padB);
-  const ns = "http://www.w3.org/2000/svg";
-  const el = (tag, attrs) => { const e = document.createElementNS(ns, tag); for (const k in attrs) e.setAttribute(k, attrs[k]); return e; };
-  const svg = el("svg", { viewBox: `0 0 ${W} ${H}`, class: "rating-chart", role: "img",
-    "aria-label": `Rating over ${hist.length} matches, from ${Math.round(pts[0].r)} to ${Math.round(pts[pts.length - 1].r)}` });
-  const band = pts.map((p, i) => `${X(i)},${Y(p.r + Math.min(p.d, 150))}`).concat(
-    pts.map((p, i) => `${X(i)},${Y(p.r - Math.min(p.d, 150))}`).reverse());
-  svg.append(el("polygon", { points: band.join(" "), class: "band" }));
-  // Round grid lines: a step of 10, 25, 50, 100 ... giving at most five lines.
-  const stepChoices = [10, 20, 25, 50, 100, 200, 250, 500];
-  const step = stepChoices.find((st) => (hi - lo) / st <= 5) || 1000;
-  for (let r = Math.ceil(lo / step) * step; r <= hi; r += step) {
-    svg.append(el("line", { x1: padL, x2: W - padR, y1: Y(r), y2: Y(r), class: "grid" }));
-    const label = el("text", { x: padL - 6, y: Y(r) + 4, class: "axis", "text-anchor": "end" });
-    label.textContent = r;
-    svg.append(label);
-  }
-  svg.append(el("polyline", { points: pts.map((p, i) => `${X(i)},${Y(p.r)}`).join(" "), class: "line" }));
-  pts.forEach((p, i) => {
-    if (!p.m) return;
-    const c = el("circle", { cx: X(i), cy: Y(p.r), r: pts.length > 60 ? 1.5 : 3, class: `dot ${p.m.result}` });
-    const title = el("title", {});
-    title.textContent = `${p.m.kind} match ${p.m.id} vs #${p.m.opponent}: ${p.m.result} (${p.m.points > 0 ? "+" : ""}${p.m.points}), rating ${Math.round(p.m.rating_after)}`;
-    c.append(title);
-    svg.append(c);
+  box.append(historyChart(points, width, { caption: complete ? `${hist.length} matches` : `latest ${hist.length} of ${model.matches} matches` }));
+}
+
+const FACTS_SHOWN = 25;
+
+const signed = (x) => (typeof x === "number" ? `${x > 0.005 ? "+" : x < -0.005 ? "−" : "±"}${Math.abs(x).toFixed(2)}` : "–");
+const legScore = (f, side) => {
+  const leg = (f.legs || []).find((l) => l.side === side);
+  if (!leg) return "–";
+  const text = leg.score > 0 ? `+${leg.score}` : String(leg.score);
+  return leg.bout ? h("a", { href: `/bouts/${leg.bout}`, title: `bout ${leg.bout}, ${side}` }, text) : text;
+};
+
+/** Every fact, newest first: the first FACTS_SHOWN and a button for the rest. */
+function renderFacts(box, facts, showAll = false) {
+  clear(box);
+  const list = facts.facts || [];
+  if (!list.length) { box.append(h("p", { class: "muted" }, "No ladder facts yet: its matches are still to be played.")); return; }
+  const shown = showAll ? list : list.slice(0, FACTS_SHOWN);
+  const rows = shown.map((f) => {
+    const s = f.surprise;
+    const big = typeof s === "number" && Math.abs(s) > 0.5;
+    return h("tr", { class: f.stale ? "stale" : null, dataset: { match: f.match } },
+      h("td", {}, f.opponent ? h("a", { href: `/models/${f.opponent.id}` }, f.opponent.name) : "?",
+        h("span", { class: "muted small nowrap side-note" }, " ", fmt.rating(f.opponent?.rating)),
+        f.stale ? h("span", { class: "badge stale", title: `played on engine ${f.engine_version}; it will be replayed` }, "stale") : null),
+      h("td", { class: "num legs" }, legScore(f, "left"), " ", legScore(f, "right")),
+      h("td", { class: "num hide-narrow" }, fmt.int(f.points)),
+      h("td", {}, h("span", { class: `outcome ${f.outcome}` }, f.outcome)),
+      h("td", { class: "num hide-narrow" }, typeof f.expected === "number" ? f.expected.toFixed(2) : "–"),
+      h("td", { class: `num surprise ${s > 0.005 ? "up" : s < -0.005 ? "down" : ""}${big ? " big" : ""}` }, signed(s)),
+      h("td", { class: "hide-narrow nowrap muted small" }, fmt.date(f.finished)));
   });
-  const xl = el("text", { x: W - padR, y: H - 6, class: "axis", "text-anchor": "end" });
-  xl.textContent = complete ? `${hist.length} matches` : `latest ${hist.length} of ${model.matches} matches`;
-  svg.append(xl);
-  box.append(svg);
+  box.append(h("div", { class: "table-wrap" }, h("table", { class: "facts-table" },
+    h("caption", { class: "sr-only" }, `${list.length} ladder facts, newest first`),
+    h("thead", {}, h("tr", {},
+      h("th", { scope: "col" }, "Opponent"),
+      h("th", { scope: "col", class: "num" }, h("abbr", { title: "its score in each bout: the one it played on the left, then the one on the right" }, "Legs")),
+      h("th", { scope: "col", class: "num hide-narrow" }, h("abbr", { title: "match points" }, "Pts")),
+      h("th", { scope: "col" }, "Result"),
+      h("th", { scope: "col", class: "num hide-narrow" }, "Expected"),
+      h("th", { scope: "col", class: "num" }, "Surprise"),
+      h("th", { scope: "col", class: "hide-narrow" }, "Played"))),
+    h("tbody", {}, rows))));
+  if (shown.length < list.length) {
+    box.append(h("button", { type: "button", class: "btn secondary small show-all", onclick: () => renderFacts(box, facts, true) },
+      `Show all ${list.length} facts`));
+  }
+}
+
+function renderBestWorst(box, facts) {
+  clear(box);
+  const item = (f, verb) => h("li", {},
+    h("span", { class: "muted" }, `${verb} `), f.opponent ? h("a", { href: `/models/${f.opponent.id}` }, f.opponent.name) : "?",
+    ` (${fmt.rating(f.opponent?.rating)})`,
+    h("span", { class: "muted small" }, ` · ${f.points} points${typeof f.expected === "number" ? ` · expected ${f.expected.toFixed(2)}` : ""}`));
+  const column = (title, cls, list, verb, none) => h("div", { class: `bw ${cls}` }, h("h3", {}, title),
+    list.length ? h("ol", {}, list.map((f) => item(f, verb))) : h("p", { class: "muted" }, none));
+  box.append(
+    column("Best wins", "best", facts.best_wins || [], "beat", "No wins yet."),
+    column("Worst losses", "worst", facts.worst_losses || [], "lost to", "No losses yet."));
 }
 
 function renderBouts(box, bouts, id) {

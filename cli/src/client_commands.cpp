@@ -568,7 +568,8 @@ std::string format_model(const json& m, const json& facts) {
   out += "  size      " + text_of(m, "masses") + " masses, " + text_of(m, "springs") + " springs, " +
          text_of(m, "muscles") + " muscles\n";
   out += "  rating    " + rating_cell(m);
-  if (const auto v = m.find("volatility"); v != m.end() && v->is_number()) out += ", volatility " + fixed(v->get<double>(), 3);
+  if (const auto v = m.find("volatility"); v != m.end() && v->is_number())
+    out += ", volatility " + fixed(v->get<double>(), 3);
   const std::string rank = text_of(m, "rank");
   out += rank.empty() ? ", unranked\n" : ", rank " + rank + "\n";
   const bool by_facts = m.contains("facts") && m["facts"].is_number();
@@ -690,8 +691,10 @@ void add_client_commands(CLI::App& app, context& ctx) {
 
   auto ladder = std::make_shared<list_options>();
   CLI::App* l = app.add_subcommand("ladder", "Show the ladder: rank, rating, record, name, owner, progress");
-  auto* offset = l->add_option("--offset", ladder->offset, "Skip this many")->check(CLI::NonNegativeNumber)->capture_default_str();
-  auto* limit = l->add_option("--limit", ladder->limit, "Show at most this many")->check(CLI::Range(1, 200))->capture_default_str();
+  auto* offset =
+      l->add_option("--offset", ladder->offset, "Skip this many")->check(CLI::NonNegativeNumber)->capture_default_str();
+  auto* limit =
+      l->add_option("--limit", ladder->limit, "Show at most this many")->check(CLI::Range(1, 200))->capture_default_str();
   auto* matrix = l->add_flag("--matrix", ladder->matrix, "Show the head-to-head matrix of the top models instead");
   matrix->excludes(offset)->excludes(limit);
   l->add_option("--top", ladder->top, "With --matrix: how many of the top models")

@@ -34,11 +34,11 @@ std::int64_t count(const json& j, const char* key) {
 }
 
 // The contract's names first, then the older aliases (`deviation`, `matches`).
-double uncertainty_of(const json& j) {
-  return number(j, "uncertainty", number(j, "deviation"));
-}
+double uncertainty_of(const json& j) { return number(j, "uncertainty", number(j, "deviation")); }
 
-std::int64_t facts_of(const json& j) { return j.contains("facts") && j["facts"].is_number() ? count(j, "facts") : count(j, "matches"); }
+std::int64_t facts_of(const json& j) {
+  return j.contains("facts") && j["facts"].is_number() ? count(j, "facts") : count(j, "matches");
+}
 
 std::string printf_string(const char* format, double v) {
   char buf[64];
@@ -150,7 +150,8 @@ std::string clip(const std::string& text, std::size_t width) {
 std::string format_ladder_progress(const json& p) {
   std::string out = "ladder";
   const std::string ruleset = text_of(p, "ruleset");
-  if (!ruleset.empty()) out += " (" + ruleset + (p.contains("seconds") ? ", " + text_of(p, "seconds") + " s" : "") + ")";
+  if (!ruleset.empty())
+    out += " (" + ruleset + (p.contains("seconds") ? ", " + text_of(p, "seconds") + " s" : "") + ")";
   out += ": ";
   const auto possible = count(p, "pairings_possible");
   const auto played = count(p, "pairings_played");
@@ -188,12 +189,11 @@ std::string format_ladder(const json& page) {
       std::snprintf(rating, sizeof rating, "%6.1f ± %5.1f", number(e, "rating"), uncertainty_of(e));
       rows.push_back({text_of(e, "rank"), std::string(rating) + (provisional ? "*" : "") + (stale ? "~" : ""),
                       std::to_string(facts_of(e)),
-                      text_of(e, "wins") + "-" + text_of(e, "draws") + "-" + text_of(e, "losses"),
-                      clip(name_of(m), 24), clip(owner_of(m), 16)});
+                      text_of(e, "wins") + "-" + text_of(e, "draws") + "-" + text_of(e, "losses"), clip(name_of(m), 24),
+                      clip(owner_of(m), 16)});
     }
     out = format_table(
-        {{"RANK", true}, {"RATING", false}, {"FACTS", true}, {"W-D-L", true}, {"NAME", false}, {"OWNER", false}},
-        rows);
+        {{"RANK", true}, {"RATING", false}, {"FACTS", true}, {"W-D-L", true}, {"NAME", false}, {"OWNER", false}}, rows);
     if (any_provisional) out += "* provisional: too few facts yet for the rating to settle\n";
     if (any_stale) out += "~ some of its facts are from an older engine version and wait to be replayed\n";
     out += page_footer(page, entries.size());
@@ -237,7 +237,8 @@ std::string format_ladder_matrix(const json& m) {
   }
   std::size_t played = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    std::string row = pad_left(std::to_string(i + 1), rank_width) + gap + pad_right(clip(name_of(models[i]), name_width), longest);
+    std::string row =
+        pad_left(std::to_string(i + 1), rank_width) + gap + pad_right(clip(name_of(models[i]), name_width), longest);
     row += " ";
     const json& line = i < cells.size() && cells[i].is_array() ? cells[i] : json::array();
     for (std::size_t j = 0; j < n; ++j) {
@@ -251,8 +252,10 @@ std::string format_ladder_matrix(const json& m) {
         ++played;
         const char letter = outcome_letter(number(c, "outcome"));
         const bool surprise = upset(c);
-        if (wide) cell = std::string(1, letter) + (surprise ? "!" : "");
-        else cell = std::string(1, surprise ? static_cast<char>(letter - 'A' + 'a') : letter);
+        if (wide)
+          cell = std::string(1, letter) + (surprise ? "!" : "");
+        else
+          cell = std::string(1, surprise ? static_cast<char>(letter - 'A' + 'a') : letter);
       }
       // Wide: each column is three characters, the letter under the units
       // digit of its number and the upset mark after it.
@@ -279,9 +282,8 @@ std::string format_model_facts(const json& f) {
     const bool has_expected = x.contains("expected") && x["expected"].is_number();
     const bool has_surprise = x.contains("surprise") && x["surprise"].is_number();
     rows.push_back({text_of(x, "match"), clip(name_of(opp), 16),
-                    has_rating ? printf_string("%.0f", opp["rating"].get<double>()) : "",
-                    leg_score(x, "left"), leg_score(x, "right"), text_of(x, "points"),
-                    text_of(x, "outcome") + (stale ? "~" : ""),
+                    has_rating ? printf_string("%.0f", opp["rating"].get<double>()) : "", leg_score(x, "left"),
+                    leg_score(x, "right"), text_of(x, "points"), text_of(x, "outcome") + (stale ? "~" : ""),
                     has_expected ? printf_string("%.2f", x["expected"].get<double>()) : "",
                     has_surprise ? signed_2(x["surprise"].get<double>()) : ""});
   }
@@ -319,8 +321,9 @@ std::string format_model_facts(const json& f) {
     out += "rating history (after each of its " + std::to_string(history.size()) + " facts, oldest first):\n";
     out += "  " + sparkline(ratings) + "\n";
     out += "  from " + printf_string("%.1f", number(first, "rating")) + " ± " +
-           printf_string("%.1f", number(first, "uncertainty")) + " to " + printf_string("%.1f", number(last, "rating")) +
-           " ± " + printf_string("%.1f", number(last, "uncertainty")) + "\n";
+           printf_string("%.1f", number(first, "uncertainty")) + " to " +
+           printf_string("%.1f", number(last, "rating")) + " ± " + printf_string("%.1f", number(last, "uncertainty")) +
+           "\n";
     out += "  lowest " + printf_string("%.1f", ratings[lo]) + " (after match " + text_of(history[lo], "match") +
            "), highest " + printf_string("%.1f", ratings[hi]) + " (after match " + text_of(history[hi], "match") +
            ")\n";

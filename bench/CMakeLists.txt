@@ -7,3 +7,9 @@ target_link_libraries(soda_bench PRIVATE soda_common soda_warnings benchmark::be
 target_compile_definitions(soda_bench PRIVATE
   SODA_SHARED_MODELS="${SODA_SHARED_MODELS}"
   SODA_PROJECT_MODELS="${CMAKE_SOURCE_DIR}/models")
+
+# ladder_bench: the ladder's refit (server/src/rating/rating_fit), docs/ladder.md.
+if(SODA_BUILD_SERVER)
+  add_executable(ladder_bench ladder_bench.cpp)
+  target_link_libraries(ladder_bench PRIVATE sodasumo_server_lib soda_warnings benchmark::benchmark)
+endif()

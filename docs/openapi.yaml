@@ -76,14 +76,16 @@ components:
         created: {type: string, format: date-time}
         retired: {type: boolean}
         retired_at: {type: string, format: date-time, nullable: true}
-        rating: {type: number, description: Glicko-2 rating on the Glicko scale}
-        deviation: {type: number}
-        volatility: {type: number}
-        matches: {type: integer}
+        rating: {type: number, description: "the fit's rating, Elo scale, mean 1500 (docs/ladder.md)"}
+        uncertainty: {type: number, description: one standard deviation of the rating (Laplace), rating points}
+        deviation: {type: number, description: alias of uncertainty}
+        volatility: {type: number, description: unused since the fit replaced Glicko-2 (0)}
+        facts: {type: integer, description: "pairings played, one match each"}
+        matches: {type: integer, description: alias of facts}
         wins: {type: integer}
         draws: {type: integer}
         losses: {type: integer}
-        placement_remaining: {type: integer}
+        placement_remaining: {type: integer, description: always 0 (a newcomer locates itself by bisection instead)}
         rank: {type: integer, nullable: true}
     ModelDetail:
       allOf:
@@ -118,13 +120,68 @@ components:
             id: {type: integer}
             name: {type: string}
             owner: {$ref: '#/components/schemas/Owner'}
-        rating: {type: number}
-        deviation: {type: number}
-        matches: {type: integer}
+        rating: {type: number, description: Elo scale, mean 1500}
+        uncertainty: {type: number, description: one standard deviation, rating points}
+        facts: {type: integer}
         wins: {type: integer}
         draws: {type: integer}
         losses: {type: integer}
-        provisional: {type: boolean, description: placement matches still to play}
+        provisional: {type: boolean, description: "fewer facts than --placement-matches (5)"}
+        stale_facts: {type: integer, description: facts still from an older engine version}
+        deviation: {type: number, description: alias of uncertainty}
+        matches: {type: integer, description: alias of facts}
+    LadderProgress:
+      type: object
+      properties:
+        state: {type: string, enum: [busy, idle], description: "idle: nothing pending and nothing worth playing; the workers sleep"}
+        active_models: {type: integer}
+        pairings_possible: {type: integer, description: "n(n-1)/2 of the active models"}
+        pairings_played: {type: integer, description: facts on the current engine version}
+        pairings_stale: {type: integer, description: pairings whose only fact is from an older engine version}
+        pairings_booked: {type: integer, description: matches pending}
+        pairings_failed: {type: integer, description: gave up after the retry limit; count as nothing}
+        pairings_wanted: {type: integer, description: "the matchmaker still wants these played (booked ones included)"}
+        round_robin_limit: {type: integer, description: up to this many active models every pairing is played}
+        budget: {type: integer, description: facts per model a larger ladder aims at}
+        provisional_facts: {type: integer}
+        draw_parameter: {type: number, description: "the fit's Davidson nu"}
+        ruleset: {type: string}
+        seconds: {type: integer}
+        engine_version: {type: string}
+    MatrixCell:
+      type: object
+      nullable: true
+      properties:
+        match: {type: integer}
+        outcome: {type: number, enum: [0, 0.5, 1], description: "for the row's model"}
+        points: {type: integer, description: "the row model's match points"}
+        expected: {type: number, description: "the fit's expected score of the row's model"}
+        stale: {type: boolean}
+    Fact:
+      type: object
+      properties:
+        match: {type: integer}
+        opponent:
+          type: object
+          properties:
+            id: {type: integer}
+            name: {type: string}
+            rating: {type: number}
+        legs:
+          type: array
+          items:
+            type: object
+            properties:
+              bout: {type: integer}
+              side: {type: string, enum: [left, right]}
+              score: {type: integer, description: "the bout's score from this model's side"}
+        points: {type: integer, description: this model's match points}
+        outcome: {type: string, enum: [win, draw, loss]}
+        expected: {type: number, description: "the fit's expected score (win 1, draw 0.5)"}
+        surprise: {type: number, description: actual score minus expected}
+        engine_version: {type: string}
+        stale: {type: boolean}
+        finished: {type: string, format: date-time}
     Side:
       type: object
       properties:
@@ -440,7 +497,89 @@ paths:
                   offset: {type: integer}
                   limit: {type: integer}
                   generation: {type: integer, description: changes whenever the ladder does}
+                  progress: {$ref: '#/components/schemas/LadderProgress'}
         '400': {$ref: '#/components/responses/error'}
+  /api/ladder/progress:
+    get:
+      summary: The ladder's progress (pairings played, wanted, idle or busy)
+      responses:
+        '200':
+          description: Progress
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/LadderProgress'}
+  /api/ladder/matrix:
+    get:
+      summary: The head-to-head of the top N of the ladder, in ladder order
+      parameters:
+        - name: top
+          in: query
+          schema: {type: integer, minimum: 2, maximum: 64, default: 16}
+      responses:
+        '200':
+          description: "cells[i][j]: row model i against column model j, from i's side; null when unplayed or i == j"
+          content:
+            application/json:
+              schema:
+                type: object
+                properties:
+                  models:
+                    type: array
+                    items:
+                      type: object
+                      properties:
+                        id: {type: integer}
+                        name: {type: string}
+                        rating: {type: number}
+                        uncertainty: {type: number}
+                  cells:
+                    type: array
+                    items:
+                      type: array
+                      items: {$ref: '#/components/schemas/MatrixCell'}
+        '400': {$ref: '#/components/responses/error'}
+  /api/models/{id}/facts:
+    get:
+      summary: "A model's facts (newest first), best wins, worst losses, and rating history"
+      parameters: [{$ref: '#/components/parameters/id'}]
+      responses:
+        '200':
+          description: Its facts
+          content:
+            application/json:
+              schema:
+                type: object
+                properties:
+                  model:
+                    type: object
+                    properties:
+                      id: {type: integer}
+                      name: {type: string}
+                      rating: {type: number}
+                      uncertainty: {type: number}
+                      facts: {type: integer}
+                  facts:
+                    type: array
+                    items: {$ref: '#/components/schemas/Fact'}
+                  best_wins:
+                    type: array
+                    description: up to 5 wins over the highest-rated opponents
+                    items: {$ref: '#/components/schemas/Fact'}
+                  worst_losses:
+                    type: array
+                    description: up to 5 losses to the lowest-rated opponents
+                    items: {$ref: '#/components/schemas/Fact'}
+                  history:
+                    type: array
+                    description: "its rating right after each of its facts was fitted, oldest first"
+                    items:
+                      type: object
+                      properties:
+                        match: {type: integer}
+                        finished: {type: string, format: date-time}
+                        rating: {type: number}
+                        uncertainty: {type: number}
+        '404': {$ref: '#/components/responses/error'}
   /api/bouts:
     post:
       summary: Ask for an unrated bout between two models

@@ -25,12 +25,14 @@ add_library(sodasumo_server_lib STATIC
   src/json_views.cpp
   src/metrics.cpp
   src/tokens.cpp
-  src/rating/glicko2.cpp
+  src/rating/rating_fit.cpp
   src/storage/database.cpp
   src/storage/store.cpp
   src/storage/store_leagues.cpp
+  src/storage/store_ladder.cpp
   src/ladder/matchmaker.cpp
   src/ladder/ladder_cache.cpp
+  src/ladder/ladder_service.cpp
   src/leagues/round_robin.cpp
   src/leagues/standings.cpp
   src/leagues/utc_time.cpp
@@ -46,6 +48,7 @@ add_library(sodasumo_server_lib STATIC
   src/http/api.cpp
   src/http/api_accounts.cpp
   src/http/api_models.cpp
+  src/http/api_ladder.cpp
   src/http/api_bouts.cpp
   src/http/api_leagues.cpp
   src/http/api_ops.cpp

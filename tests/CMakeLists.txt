@@ -39,6 +39,8 @@ if(SODA_BUILD_SERVER)
     server/server_fixture.cpp
     server/rating_test.cpp
     server/store_test.cpp
+    server/ladder_store_test.cpp
+    server/ladder_api_test.cpp
     server/api_test.cpp
     server/crash_test.cpp
     server/server_flags_test.cpp

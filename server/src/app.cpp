@@ -10,11 +10,25 @@
 #include "soda/model_hash.hpp"
 #include "soda/model_xml.hpp"
 #include "soda/vector_kernels.hpp"
+#include "bouts/bout_runner.hpp"
 #include "tokens.hpp"
 
 namespace soda::server {
 
 namespace net = boost::asio;
+
+namespace {
+
+ladder::service_settings ladder_service_settings(const config& c) {
+  ladder::service_settings s;
+  s.engine_version = std::string(bouts::engine_version);
+  s.booking = c.ladder;
+  s.matchmaking.established_facts = c.ladder_settings.placement_matches;
+  s.fit.prior_sd = c.ladder_settings.initial_uncertainty;
+  return s;
+}
+
+}  // namespace
 
 net::ip::tcp::endpoint parse_listen_address(const std::string& text) {
   const auto colon = text.rfind(':');
@@ -44,11 +58,15 @@ app::app(config c)
       store_(config_.database, config_.ladder_settings),
       metrics_(http::api::route_names()),
       ladder_(store_),
+      ladder_service_(store_, ladder_, ladder_service_settings(config_)),
       models_(store_),
       pool_(store_, models_, metrics_,
-            {config_.resolved_workers(), config_.ladder, 0},
+            {config_.resolved_workers(), true, 0},
             [this](const storage::bout_record& bout, bool match_completed) {
-              if (match_completed) ladder_.invalidate();
+              // A fact, or a failed attempt: refit (here, on the worker).
+              if (bout.match_id && (match_completed || bout.status == "failed")) {
+                ladder_service_.match_settled(*bout.match_id);
+              }
               live_.on_stored(bout);
               if (bout.spec.kind == "league") leagues_.notify();
             }),
@@ -57,14 +75,17 @@ app::app(config c)
       replays_(store_, models_, pool_, replay_cache_),
       ioc_(config_.resolved_io_threads()),
       live_(ioc_, store_, replays_, metrics_, {config_.max_live_bouts, config_.max_viewers}),
-      api_({config_, store_, ladder_, pool_, replays_, metrics_, live_}),
+      api_({config_, store_, ladder_, pool_, replays_, metrics_, live_, ladder_service_}),
       signals_(ioc_),
       stop_timer_(ioc_) {
   pool_.set_broadcaster(&live_);
+  ladder_.set_progress_source([this] { return ladder_service_.progress_json(); });
+  pool_.set_ladder_booker([this](int pending) { return ladder_service_.book(pending); });
   if (const int n = store_.requeue_running(); n > 0) {
     spdlog::info("{} bouts left running by the last process are back in the queue", n);
   }
   if (!config_.seed_models.empty()) seed(config_.seed_models);
+  ladder_service_.start();
   http::session_limits limits{config_.max_body_bytes, config_.max_header_bytes,
                               config_.request_timeout};
   try {

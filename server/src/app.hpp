@@ -23,6 +23,7 @@
 #include "http/api.hpp"
 #include "http/listener.hpp"
 #include "ladder/ladder_cache.hpp"
+#include "ladder/ladder_service.hpp"
 #include "leagues/league_scheduler.hpp"
 #include "live/live_service.hpp"
 #include "metrics.hpp"
@@ -55,6 +56,7 @@ class app {
   storage::store store_;
   metrics metrics_;
   ladder::ladder_cache ladder_;
+  ladder::ladder_service ladder_service_;
   bouts::model_cache models_;
   bouts::worker_pool pool_;
   leagues::league_scheduler leagues_;

@@ -27,8 +27,10 @@ nlohmann::json model_json(const storage::model_record& m, std::optional<int> ran
           {"retired_at", or_null(m.retired)},
           {"rating", m.rating.rating},
           {"deviation", m.rating.deviation},
+          {"uncertainty", m.rating.deviation},
           {"volatility", m.rating.volatility},
           {"matches", m.matches},
+          {"facts", m.matches},
           {"wins", m.wins},
           {"draws", m.draws},
           {"losses", m.losses},
@@ -95,12 +97,15 @@ nlohmann::json ladder_entry_json(const storage::ladder_row& r, int rank) {
           {"model",
            {{"id", r.model_id}, {"name", r.name}, {"owner", {{"id", r.owner_id}, {"name", r.owner_name}}}}},
           {"rating", r.rating.rating},
-          {"deviation", r.rating.deviation},
-          {"matches", r.matches},
+          {"uncertainty", r.rating.deviation},
+          {"facts", r.matches},
           {"wins", r.wins},
           {"draws", r.draws},
           {"losses", r.losses},
-          {"provisional", r.provisional}};
+          {"provisional", r.provisional},
+          {"stale_facts", r.stale_facts},
+          {"deviation", r.rating.deviation},  // aliases kept for older clients
+          {"matches", r.matches}};
 }
 
 }  // namespace soda::server

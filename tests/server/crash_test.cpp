@@ -32,7 +32,16 @@ void expect_consistent_ladder(const std::filesystem::path& db_path, bool stopped
   EXPECT_EQ(count(db, "SELECT count(*) FROM matches m WHERE status = 'done' AND "
                       "(SELECT count(*) FROM bouts b WHERE b.match_id = m.id AND b.status = 'done') <> 2"),
             0);
-  // Each model's counters are exactly its done matches.
+  // Each pairing has one fact at most, and every done match is its pairing's.
+  EXPECT_EQ(count(db, "SELECT count(*) FROM (SELECT pairing_id FROM matches WHERE status = 'done' "
+                      "GROUP BY pairing_id HAVING count(*) > 1)"),
+            0);
+  EXPECT_EQ(count(db, "SELECT count(*) FROM matches m WHERE status = 'done' AND NOT EXISTS "
+                      "(SELECT 1 FROM pairings p WHERE p.match_id = m.id AND p.status = 'done')"),
+            0);
+  // A crash may land between a fact and its refit (the next start refits);
+  // after a clean stop each model's counters are exactly its done matches.
+  if (!stopped_cleanly) return;
   SQLite::Statement q(db,
                       "SELECT id, matches, wins, draws, losses, "
                       "(SELECT count(*) FROM matches x WHERE x.status = 'done' AND (x.a_id = m.id OR x.b_id = m.id)), "

@@ -1,5 +1,5 @@
 // The storage module on a real SQLite file: migrations, uploads, the queue,
-// results written once, and a match's rating update in one transaction.
+// results written once, and a match's fact in one transaction.
 #include <gtest/gtest.h>
 
 #include <SQLiteCpp/Database.h>
@@ -67,29 +67,13 @@ TEST_F(StoreTest, DuplicatesAndQuotaAreRefused) {
   EXPECT_TRUE(std::holds_alternative<model_record>(s.insert_model(fake_model(a->id, 3), std::nullopt)));
 }
 
-TEST_F(StoreTest, PlacementBooksMatchesAgainstTheLadderSpread) {
-  ladder_settings ls;
-  ls.placement_matches = 2;
-  store s(db, ls);
-  const auto a = s.create_account("alice", "h");
-  for (int i = 1; i <= 4; ++i) s.insert_model(fake_model(a->id, i), std::nullopt);
-  // Models 2..4 were placed against 1, then 1-2, then two of 1-3: 1 + 2 + 2 matches.
-  int bouts = 0;
-  while (auto b = s.claim_next_bout()) {
-    EXPECT_EQ(b->spec.kind, "placement");
-    ++bouts;
-  }
-  EXPECT_EQ(bouts, 10);
-  EXPECT_EQ(s.model(4)->placement_remaining, 2);
-}
-
-TEST_F(StoreTest, AResultIsWrittenOnceAndAMatchRatesBothModelsTogether) {
-  ladder_settings ls;
-  ls.placement_matches = 1;
-  store s(db, ls);
+TEST_F(StoreTest, AResultIsWrittenOnceAndAMatchBecomesItsPairingsFact) {
+  store s(db, {});
   const auto a = s.create_account("alice", "h");
   s.insert_model(fake_model(a->id, 1), std::nullopt);
-  s.insert_model(fake_model(a->id, 2), std::nullopt);  // one placement match: 2 v 1
+  s.insert_model(fake_model(a->id, 2), std::nullopt);
+  EXPECT_FALSE(s.claim_next_bout());  // an upload books nothing itself
+  ASSERT_TRUE(s.book_pairing(2, 1, false, "e"));
   auto leg1 = s.claim_next_bout();
   auto leg2 = s.claim_next_bout();
   ASSERT_TRUE(leg1 && leg2);
@@ -107,13 +91,14 @@ TEST_F(StoreTest, AResultIsWrittenOnceAndAMatchRatesBothModelsTogether) {
   // Leg 2: model 1 on the left wins by 10; model 2 still has 30 - 10 = +20.
   auto second = s.finish_bout(leg2->id, result(10), "e");
   ASSERT_TRUE(second && second->match_completed);
-  const auto m2 = s.model(2), m1 = s.model(1);
-  EXPECT_EQ(m2->wins, 1);
-  EXPECT_EQ(m1->losses, 1);
-  EXPECT_EQ(m2->matches, 1);
-  EXPECT_EQ(m2->placement_remaining, 0);
-  EXPECT_GT(m2->rating.rating, 1500);
-  EXPECT_LT(m1->rating.rating, 1500);
+  const auto state = s.load_ladder();
+  ASSERT_EQ(state.facts.size(), 1u);
+  EXPECT_EQ(state.facts[0].lo_id, 1);
+  EXPECT_EQ(state.facts[0].lo_points, -20);
+  EXPECT_EQ(state.facts[0].lo_score, 0);
+  EXPECT_EQ(state.facts[0].engine_version, "e");
+  EXPECT_EQ(state.facts[0].leg1_bout, leg1->id);
+  EXPECT_TRUE(state.pairings.empty());
   const auto history = s.matches_of(2, 10);
   ASSERT_EQ(history.size(), 1u);
   EXPECT_EQ(history[0].a_points, 20);
@@ -141,31 +126,19 @@ TEST_F(StoreTest, RunningBoutsGoBackToTheQueueAfterACrash) {
 }
 
 TEST_F(StoreTest, RetiringVoidsPendingMatchesAndLeavesTheLadder) {
-  ladder_settings ls;
-  ls.placement_matches = 1;
-  store s(db, ls);
+  store s(db, {});
   const auto a = s.create_account("alice", "h");
   s.insert_model(fake_model(a->id, 1), std::nullopt);
   s.insert_model(fake_model(a->id, 2), std::nullopt);
+  ASSERT_TRUE(s.book_pairing(1, 2, false, "e"));
   EXPECT_EQ(s.queue_depth(), 2);
   const auto retired = s.retire_model(1);
   ASSERT_TRUE(retired && retired->retired);
   EXPECT_EQ(s.queue_depth(), 0);
-  EXPECT_EQ(s.model(2)->placement_remaining, 0);
+  EXPECT_FALSE(s.book_pairing(1, 2, false, "e"));  // a retired model plays no more
   const auto ladder = s.ladder();
   ASSERT_EQ(ladder.size(), 1u);
   EXPECT_EQ(ladder[0].model_id, 2);
-}
-
-TEST_F(StoreTest, TopUpBooksLadderMatchesBetweenIdleModels) {
-  ladder_settings ls;
-  ls.placement_matches = 0;
-  store s(db, ls);
-  const auto a = s.create_account("alice", "h");
-  for (int i = 1; i <= 5; ++i) s.insert_model(fake_model(a->id, i), std::nullopt);
-  EXPECT_EQ(s.top_up_ladder(10), 2);  // five models: two pairs, one left idle
-  EXPECT_EQ(s.top_up_ladder(10), 0);
-  EXPECT_EQ(s.queue_depth(), 4);
 }
 
 }  // namespace

@@ -80,7 +80,9 @@ void worker_pool::work() {
     }
     try {
       if (run_one_bout()) continue;
-      if (settings_.ladder && store_.top_up_ladder(settings_.pending_ladder_matches) > 0) continue;
+      if (settings_.ladder && book_ladder_ && book_ladder_(settings_.pending_ladder_matches) > 0) {
+        continue;
+      }
     } catch (const std::exception& e) {
       spdlog::error("worker: {}", e.what());
     }

@@ -1,8 +1,10 @@
 // The threads that play bouts. IO threads never do: they enqueue rows or post
 // jobs here. Each worker loops: run a posted job (replays) if there is one,
 // else claim the next queued bout from the store (by priority, then id), play
-// it and write its result; with nothing queued, book ladder matches; with
-// nothing to book, sleep until woken.
+// it and write its result; with nothing queued, ask the ladder to book
+// matches; with nothing to book, sleep until woken (an upload, a retirement,
+// a challenge), checking the queue once a second meanwhile, which costs one
+// indexed query: an idle server uses next to no CPU.
 //
 // stop() lets every worker finish the bout in its hands, so a graceful stop
 // never loses work; a bout interrupted by a crash goes back to the queue when
@@ -46,6 +48,10 @@ class worker_pool {
 
   // Where live bouts go; without one they are played straight. Set before start().
   void set_broadcaster(broadcaster* b) { broadcaster_ = b; }
+  // Books ladder matches up to the given number pending and returns how many
+  // it booked; called when the queue is empty. Set before start().
+  using ladder_booker = std::function<int(int pending_target)>;
+  void set_ladder_booker(ladder_booker b) { book_ladder_ = std::move(b); }
   void start();
   // Idempotent; blocks until every worker has finished its current bout.
   void stop();
@@ -69,6 +75,7 @@ class worker_pool {
   pool_settings settings_;
   result_listener on_result_;
   broadcaster* broadcaster_ = nullptr;
+  ladder_booker book_ladder_;
 
   std::mutex mutex_;
   std::condition_variable cv_;

@@ -35,6 +35,9 @@ constexpr route_spec route_table[] = {
     {verb::get, "/api/leagues"},
     {verb::get, "/api/leagues/{id}"},
     {verb::post, "/api/leagues/{id}/entries"},
+    {verb::get, "/api/ladder/progress"},
+    {verb::get, "/api/ladder/matrix"},
+    {verb::get, "/api/models/{id}/facts"},
 };
 
 }  // namespace
@@ -58,6 +61,7 @@ void api::add_routes() {
       &self::retire_model, &self::get_ladder,  &self::create_bout,    &self::list_bouts,
       &self::get_bout,     &self::get_replay,  &self::live_bout,      &self::tv,
       &self::create_league, &self::list_leagues, &self::get_league, &self::enter_league,
+      &self::get_ladder_progress, &self::get_ladder_matrix, &self::get_model_facts,
   };
   static_assert(std::size(handlers) == std::size(route_table));
   for (std::size_t i = 0; i < std::size(route_table); ++i) {

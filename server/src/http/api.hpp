@@ -15,6 +15,7 @@
 #include "http/router.hpp"
 #include "http/websocket_session.hpp"
 #include "ladder/ladder_cache.hpp"
+#include "ladder/ladder_service.hpp"
 #include "live/live_service.hpp"
 #include "metrics.hpp"
 #include "storage/store.hpp"
@@ -29,6 +30,7 @@ struct services {
   bouts::replay_service& replays;
   server::metrics& stats;
   live::live_service& live;
+  ladder::ladder_service& ladder_facts;
 };
 
 // Who made a request: an account, the admin, or both unknown (no token).
@@ -66,6 +68,9 @@ class api {
   void get_model_xml(const request&, const route_match&, responder) const;
   void retire_model(const request&, const route_match&, responder) const;
   void get_ladder(const request&, const route_match&, responder) const;
+  void get_ladder_progress(const request&, const route_match&, responder) const;
+  void get_ladder_matrix(const request&, const route_match&, responder) const;
+  void get_model_facts(const request&, const route_match&, responder) const;
   // api_bouts.cpp
   void create_bout(const request&, const route_match&, responder) const;
   void get_bout(const request&, const route_match&, responder) const;

@@ -77,6 +77,7 @@ void api::upload_model(const request& req, const route_match& m, responder respo
     return respond(make_reply(req, std::move(res)));
   }
   const auto& model = std::get<storage::model_record>(outcome);
+  s_.ladder_facts.models_changed();
   s_.ladder.invalidate();
   s_.pool.wake();
   auto res = json_response(req, status::created, model_json(model, std::nullopt).dump());
@@ -162,7 +163,9 @@ void api::retire_model(const request& req, const route_match& m, responder respo
                                    " (or the admin) may retire it"));
   }
   const auto retired = s_.store.retire_model(model->id);
+  s_.ladder_facts.models_changed();
   s_.ladder.invalidate();
+  s_.pool.wake();
   respond(json_reply(req, status::ok, model_json(*retired, std::nullopt)));
 }
 

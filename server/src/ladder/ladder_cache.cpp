@@ -33,6 +33,7 @@ std::shared_ptr<ladder_cache::snapshot> ladder_cache::current() {
   auto s = std::make_shared<snapshot>();
   s->generation = wanted;
   s->rows = store_.ladder();
+  if (progress_) s->progress = progress_();
   for (std::size_t i = 0; i < s->rows.size(); ++i) {
     s->ranks.emplace(s->rows[i].model_id, static_cast<int>(i) + 1);
   }
@@ -57,7 +58,8 @@ std::shared_ptr<const std::string> ladder_cache::page(int offset, int limit) {
                         {"total", total},
                         {"offset", offset},
                         {"limit", limit},
-                        {"generation", s->generation}};
+                        {"generation", s->generation},
+                        {"progress", s->progress}};
     auto serialized = std::make_shared<const std::string>(body.dump());
     // Odd offsets and limits are served but not all kept, so no client can
     // grow the cache without bound.

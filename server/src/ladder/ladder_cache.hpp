@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -15,6 +16,8 @@
 #include <utility>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "storage/store.hpp"
 
 namespace soda::server::ladder {
@@ -22,6 +25,9 @@ namespace soda::server::ladder {
 class ladder_cache {
  public:
   explicit ladder_cache(storage::store& store) : store_(store) {}
+  // What each snapshot shows as "progress" (the ladder service's); set
+  // before the first page is served.
+  void set_progress_source(std::function<nlohmann::json()> source) { progress_ = std::move(source); }
 
   void invalidate();
   // The JSON body of one page.
@@ -35,6 +41,7 @@ class ladder_cache {
     std::uint64_t generation = 0;
     std::vector<storage::ladder_row> rows;
     std::unordered_map<storage::row_id, int> ranks;
+    nlohmann::json progress;
     std::mutex pages_mutex;
     std::map<std::pair<int, int>, std::shared_ptr<const std::string>> pages;
   };
@@ -42,6 +49,7 @@ class ladder_cache {
   static constexpr std::size_t max_cached_pages = 256;
 
   storage::store& store_;
+  std::function<nlohmann::json()> progress_;
   mutable std::mutex mutex_;      // guards snapshot_ and generation_
   std::mutex rebuild_mutex_;      // one rebuild at a time
   std::shared_ptr<snapshot> snapshot_;

@@ -104,9 +104,72 @@ struct ladder_row {
   std::string name;
   row_id owner_id = 0;
   std::string owner_name;
-  rating_state rating;
-  int matches = 0, wins = 0, draws = 0, losses = 0;
-  bool provisional = false;  // placement matches still to play
+  rating_state rating;  // deviation: the fit's uncertainty
+  int matches = 0, wins = 0, draws = 0, losses = 0;  // matches: facts
+  int stale_facts = 0;
+  bool provisional = false;  // fewer facts than the stated number
+};
+
+// ---- the ladder's facts (store_ladder.cpp; docs/ladder.md)
+
+// A played pairing: one match of two legs. Leg 1 has `a_id` on the left.
+struct ladder_fact {
+  row_id pairing_id = 0, match_id = 0;
+  row_id lo_id = 0, hi_id = 0;
+  int lo_points = 0;
+  double lo_score = 0.5;  // 1 win, 0.5 draw, 0 loss, for lo
+  std::string engine_version;
+  std::string finished;
+  row_id a_id = 0;
+  row_id leg1_bout = 0, leg2_bout = 0;
+  int leg1_score = 0, leg2_score = 0;  // as stored: left's score
+  bool has_history = false;
+};
+
+// A pairing that is not a fact (yet): booked, open after a failed attempt, or failed.
+struct ladder_pairing {
+  row_id id = 0, lo_id = 0, hi_id = 0;
+  std::string engine_version;
+  std::string status;  // booked | open | failed
+  int attempts = 0;
+};
+
+struct ladder_model {
+  row_id id = 0;
+  std::string name;
+  row_id owner_id = 0;
+  std::string owner_name;
+  double rating = 1500, uncertainty = 400;
+};
+
+// Everything the ladder service needs, read in one transaction: the active
+// models, and the facts and open pairings among them for the ladder's rule
+// set and length, on every engine version.
+struct ladder_state {
+  std::vector<ladder_model> models;     // by id
+  std::vector<ladder_fact> facts;       // by finished, then match id
+  std::vector<ladder_pairing> pairings;
+};
+
+// What a refit writes back per model.
+struct model_fit {
+  row_id id = 0;
+  double rating = 1500, uncertainty = 400;
+  int facts = 0, wins = 0, draws = 0, losses = 0, stale_facts = 0;
+};
+
+struct rating_point {
+  row_id model_id = 0, match_id = 0;
+  double rating = 0, uncertainty = 0;
+  std::string finished;  // the fact's
+};
+
+// A pairing whose repeated matches (from before migration 0005) disagreed.
+struct repeat_disagreement {
+  row_id pairing_id = 0, lo_id = 0, hi_id = 0;
+  int fact_points = 0;
+  row_id repeat_match = 0;
+  int repeat_points = 0;
 };
 
 // ---- leagues (docs/leagues.md)

@@ -212,21 +212,10 @@ std::variant<model_record, upload_refusal> store::insert_model(const new_model& 
     }
   }
 
-  // Placement opponents from the ladder as it stands before this model joins.
-  std::vector<row_id> order;
-  {
-    Statement q(db_,
-                "SELECT id FROM models WHERE retired IS NULL "
-                "ORDER BY rating DESC, deviation ASC, id ASC");
-    while (q.executeStep()) order.push_back(q.getColumn(0).getInt64());
-  }
-  const auto opponents = ladder::placement_opponents(order, settings_.placement_matches);
-
-  const auto& g = settings_.glicko;
   Statement ins(db_,
                 "INSERT INTO models(owner_id, name, xml, canonical_hash, masses, springs, muscles, "
                 "rating, deviation, volatility, placement_remaining) "
-                "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+                "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, 0, 0)");
   ins.bind(1, m.owner_id);
   ins.bind(2, m.name);
   ins.bind(3, m.xml);
@@ -234,13 +223,10 @@ std::variant<model_record, upload_refusal> store::insert_model(const new_model& 
   ins.bind(5, m.masses);
   ins.bind(6, m.springs);
   ins.bind(7, m.muscles);
-  ins.bind(8, g.initial_rating);
-  ins.bind(9, g.initial_deviation);
-  ins.bind(10, g.initial_volatility);
-  ins.bind(11, static_cast<int>(opponents.size()));
+  ins.bind(8, settings_.initial_rating);
+  ins.bind(9, settings_.initial_uncertainty);
   ins.exec();
   const row_id id = db_.getLastInsertRowid();
-  for (row_id opponent : opponents) book_match("placement", id, opponent, priority_placement);
   txn.commit();
 
   Statement q(db_, std::string("SELECT ") + model_columns + " WHERE m.id = ?");
@@ -313,13 +299,11 @@ std::optional<model_record> store::retire_model(row_id id) {
     q.exec();
   }
   {
-    // New models that were to be placed against this one lose that placement.
+    // Its booked pairings were never played: open again (a retired model
+    // is off the ladder, so nothing books them).
     Statement q(db_,
-                "UPDATE models SET placement_remaining = max(0, placement_remaining - "
-                "(SELECT count(*) FROM matches x WHERE x.status = 'pending' AND "
-                "x.kind = 'placement' AND x.a_id = models.id AND x.b_id = ?1)) "
-                "WHERE id IN (SELECT a_id FROM matches WHERE status = 'pending' AND "
-                "kind = 'placement' AND b_id = ?1)");
+                "UPDATE pairings SET status = 'open', match_id = NULL "
+                "WHERE status = 'booked' AND (lo_id = ?1 OR hi_id = ?1)");
     q.bind(1, id);
     q.exec();
   }
@@ -363,7 +347,7 @@ std::vector<ladder_row> store::ladder() {
   std::scoped_lock lock(mutex_);
   Statement q(db_,
               "SELECT m.id, m.name, m.owner_id, a.name, m.rating, m.deviation, m.volatility, "
-              "m.matches, m.wins, m.draws, m.losses, m.placement_remaining "
+              "m.matches, m.wins, m.draws, m.losses, m.stale_facts "
               "FROM models m JOIN accounts a ON a.id = m.owner_id WHERE m.retired IS NULL "
               "ORDER BY m.rating DESC, m.deviation ASC, m.id ASC");
   std::vector<ladder_row> out;
@@ -378,108 +362,25 @@ std::vector<ladder_row> store::ladder() {
     r.wins = q.getColumn(8).getInt();
     r.draws = q.getColumn(9).getInt();
     r.losses = q.getColumn(10).getInt();
-    r.provisional = q.getColumn(11).getInt() > 0;
+    r.stale_facts = q.getColumn(11).getInt();
+    r.provisional = r.matches < settings_.placement_matches;
     out.push_back(std::move(r));
   }
   return out;
 }
 
-std::vector<ladder::candidate> store::candidates() {
-  std::vector<ladder::candidate> out;
-  Statement q(db_,
-              "SELECT m.id, m.rating, m.deviation, EXISTS (SELECT 1 FROM matches x WHERE "
-              "x.status = 'pending' AND (x.a_id = m.id OR x.b_id = m.id)) "
-              "FROM models m WHERE m.retired IS NULL ORDER BY m.id");
-  std::unordered_map<row_id, std::size_t> index;
-  while (q.executeStep()) {
-    ladder::candidate c;
-    c.id = q.getColumn(0).getInt64();
-    c.rating = q.getColumn(1).getDouble();
-    c.deviation = q.getColumn(2).getDouble();
-    c.busy = q.getColumn(3).getInt() != 0;
-    index.emplace(c.id, out.size());
-    out.push_back(std::move(c));
-  }
-  // "Recent" is the latest two matches per active model, ladder-wide.
-  Statement recent(db_, "SELECT a_id, b_id FROM matches WHERE status <> 'void' ORDER BY id DESC LIMIT ?");
-  recent.bind(1, static_cast<std::int64_t>(2 * out.size()));
-  while (recent.executeStep()) {
-    for (int side = 0; side < 2; ++side) {
-      if (auto it = index.find(recent.getColumn(side).getInt64()); it != index.end()) {
-        ++out[it->second].recent_matches;
-      }
-    }
-  }
-  return out;
-}
-
-int store::top_up_ladder(int pending_target) {
-  std::scoped_lock lock(mutex_);
-  Transaction txn(db_, TransactionBehavior::IMMEDIATE);
-  int pending = db_.execAndGet("SELECT count(*) FROM matches WHERE status = 'pending' "
-                               "AND kind = 'ladder'")
-                    .getInt();
-  int booked = 0;
-  if (pending < pending_target) {
-    auto models = candidates();
-    Statement recent(db_,
-                     "SELECT CASE WHEN a_id = ?1 THEN b_id ELSE a_id END FROM matches "
-                     "WHERE (a_id = ?1 OR b_id = ?1) AND status <> 'void' ORDER BY id DESC LIMIT 6");
-    while (pending < pending_target) {
-      // Only the model the matchmaker starts from needs its history.
-      const auto* pick = ladder::most_needed(models, settings_.matchmaking);
-      if (!pick) break;
-      auto& first = models[static_cast<std::size_t>(pick - models.data())];
-      first.recent_opponents.clear();
-      recent.reset();
-      recent.bind(1, first.id);
-      while (recent.executeStep()) first.recent_opponents.push_back(recent.getColumn(0).getInt64());
-      const auto pair = ladder::next_match(models, settings_.matchmaking);
-      if (!pair) break;
-      book_match("ladder", pair->first, pair->second, priority_ladder);
-      for (auto& c : models) {
-        if (c.id == pair->first || c.id == pair->second) c.busy = true;
-      }
-      ++pending;
-      ++booked;
-    }
-  }
-  txn.commit();
-  return booked;
-}
-
-void store::book_match(const std::string& kind, row_id a, row_id b, int priority) {
-  Statement m(db_, "INSERT INTO matches(kind, a_id, b_id) VALUES (?, ?, ?)");
-  m.bind(1, kind);
-  m.bind(2, a);
-  m.bind(3, b);
-  m.exec();
-  const row_id match_id = db_.getLastInsertRowid();
-  Statement q(db_,
-              "INSERT INTO bouts(kind, match_id, leg, priority, left_id, right_id, ruleset, seconds, "
-              "left_dir, right_dir) VALUES (?, ?, ?, ?, ?, ?, ?, ?, 'auto', 'auto')");
-  for (int leg = 1; leg <= 2; ++leg) {
-    q.reset();
-    q.bind(1, kind);
-    q.bind(2, match_id);
-    q.bind(3, leg);
-    q.bind(4, priority);
-    q.bind(5, leg == 1 ? a : b);
-    q.bind(6, leg == 1 ? b : a);
-    q.bind(7, settings_.ruleset);
-    q.bind(8, settings_.seconds);
-    q.exec();
-  }
-}
-
-// Called inside finish_bout's transaction once both legs are done.
+// Called inside finish_bout's transaction once both legs are done: the
+// match's outcome becomes its pairing's fact. The ratings are refitted after
+// the commit (ladder::ladder_service), from all facts.
 void store::complete_match(row_id match_id) {
-  Statement mq(db_, "SELECT kind, a_id, b_id FROM matches WHERE id = ? AND status = 'pending'");
+  Statement mq(db_, "SELECT a_id, b_id, pairing_id FROM matches WHERE id = ? AND status = 'pending'");
   mq.bind(1, match_id);
   if (!mq.executeStep()) return;  // voided while its last bout ran
-  const std::string kind = mq.getColumn(0).getString();
-  const row_id a = mq.getColumn(1).getInt64();
-  const row_id b = mq.getColumn(2).getInt64();
+  const row_id a = mq.getColumn(0).getInt64();
+  const row_id b = mq.getColumn(1).getInt64();
+  const bool has_pairing = !mq.getColumn(2).isNull();
+  const row_id pairing = has_pairing ? mq.getColumn(2).getInt64() : 0;
+  mq.reset();
 
   // Leg 1 has a on the left, leg 2 on the right: a's points are its margin in
   // leg 1 plus its margin in leg 2.
@@ -494,56 +395,23 @@ void store::complete_match(row_id match_id) {
   if (done != 2) return;
   const double outcome = a_points > 0 ? 1.0 : a_points < 0 ? 0.0 : 0.5;
 
-  auto load = [&](row_id id) {
-    Statement q(db_, "SELECT rating, deviation, volatility FROM models WHERE id = ?");
-    q.bind(1, id);
-    q.executeStep();
-    return rating::glicko2_rating{q.getColumn(0).getDouble(), q.getColumn(1).getDouble(),
-                                  q.getColumn(2).getDouble()};
-  };
-  const auto ra = load(a), rb = load(b);
-  const auto na = rating::update(ra, rb, outcome, settings_.glicko);
-  const auto nb = rating::update(rb, ra, 1 - outcome, settings_.glicko);
-
-  Statement upd(db_,
-                "UPDATE models SET rating = ?, deviation = ?, volatility = ?, matches = matches + 1, "
-                "wins = wins + ?, draws = draws + ?, losses = losses + ?, "
-                "placement_remaining = max(0, placement_remaining - ?) WHERE id = ?");
-  auto apply = [&](row_id id, const rating::glicko2_rating& r, double score, bool placement_for) {
-    upd.reset();
-    upd.bind(1, r.rating);
-    upd.bind(2, r.deviation);
-    upd.bind(3, r.volatility);
-    upd.bind(4, score == 1 ? 1 : 0);
-    upd.bind(5, score == 0.5 ? 1 : 0);
-    upd.bind(6, score == 0 ? 1 : 0);
-    upd.bind(7, placement_for ? 1 : 0);
-    upd.bind(8, id);
-    upd.exec();
-  };
-  // A placement match places its new model (a); the opponent plays it as a
-  // rated match like any other.
-  apply(a, na, outcome, kind == "placement");
-  apply(b, nb, 1 - outcome, false);
-
   Statement fin(db_,
                 "UPDATE matches SET status = 'done', a_points = ?, outcome = ?, "
-                "a_rating_before = ?, a_deviation_before = ?, a_rating_after = ?, "
-                "a_deviation_after = ?, b_rating_before = ?, b_deviation_before = ?, "
-                "b_rating_after = ?, b_deviation_after = ?, "
                 "finished = strftime('%Y-%m-%dT%H:%M:%fZ', 'now') WHERE id = ?");
   fin.bind(1, a_points);
   fin.bind(2, outcome);
-  fin.bind(3, ra.rating);
-  fin.bind(4, ra.deviation);
-  fin.bind(5, na.rating);
-  fin.bind(6, na.deviation);
-  fin.bind(7, rb.rating);
-  fin.bind(8, rb.deviation);
-  fin.bind(9, nb.rating);
-  fin.bind(10, nb.deviation);
-  fin.bind(11, match_id);
+  fin.bind(3, match_id);
   fin.exec();
+  if (!has_pairing) return;
+  const bool a_is_lo = a < b;
+  Statement fact(db_,
+                 "UPDATE pairings SET status = 'done', match_id = ?, lo_points = ?, outcome = ?, "
+                 "finished = strftime('%Y-%m-%dT%H:%M:%fZ', 'now') WHERE id = ? AND status = 'booked'");
+  fact.bind(1, match_id);
+  fact.bind(2, a_is_lo ? a_points : -a_points);
+  fact.bind(3, a_is_lo ? outcome : 1 - outcome);
+  fact.bind(4, pairing);
+  fact.exec();
 }
 
 // ---- bouts
@@ -709,11 +577,13 @@ bool store::fail_bout(row_id id, const std::string& error) {
                     "WHERE match_id = ? AND status = 'queued'");
     other.bind(1, *match_id);
     other.exec();
-    Statement placement(db_,
-                        "UPDATE models SET placement_remaining = max(0, placement_remaining - 1) "
-                        "WHERE id = (SELECT a_id FROM matches WHERE id = ? AND kind = 'placement')");
-    placement.bind(1, *match_id);
-    placement.exec();
+    // Its pairing may be tried again, up to the retry limit.
+    Statement retry(db_,
+                    "UPDATE pairings SET status = CASE WHEN attempts >= ? THEN 'failed' ELSE 'open' "
+                    "END WHERE status = 'booked' AND id = (SELECT pairing_id FROM matches WHERE id = ?)");
+    retry.bind(1, settings_.max_attempts);
+    retry.bind(2, *match_id);
+    retry.exec();
   }
   txn.commit();
   return true;

@@ -5,8 +5,10 @@
 //
 // Invariants it keeps:
 // - a bout's result is written once (also enforced by a trigger);
-// - finishing the second bout of a match, the match's outcome, both models'
-//   Glicko-2 ratings and their counters commit in the same transaction;
+// - finishing the second bout of a match, the match's outcome and its
+//   pairing's fact commit in the same transaction; a pairing (rule set,
+//   seconds, engine version, two models) is played at most once (unique key,
+//   migration 0005); the ratings are a refit written back afterwards;
 // - models are never changed after upload except for their ladder state and
 //   `retired`; retiring voids the model's pending matches.
 #pragma once
@@ -21,8 +23,8 @@
 
 #include <SQLiteCpp/Database.h>
 
-#include "ladder/matchmaker.hpp"
-#include "rating/glicko2.hpp"
+#include <span>
+
 #include "storage/records.hpp"
 
 namespace soda::server::storage {
@@ -30,9 +32,13 @@ namespace soda::server::storage {
 struct ladder_settings {
   std::string ruleset = "arena";
   int seconds = 60;
+  // A model is provisional until it has this many facts (--placement-matches).
   int placement_matches = 5;
-  rating::glicko2_parameters glicko;
-  ladder::matchmaking_parameters matchmaking;
+  // Matches booked for one pairing before it is marked failed.
+  int max_attempts = 3;
+  // What a model with no facts shows: the fit's prior.
+  double initial_rating = 1500;
+  double initial_uncertainty = 400;
 };
 
 // Bout priorities: lower is claimed first.
@@ -82,7 +88,7 @@ class store {
   int model_count(row_id owner_id);
 
   // ---- models
-  // Inserts the model and books its placement matches in one transaction.
+  // Inserts the model (the ladder service books its matches).
   // `quota` is skipped when empty (the admin, the server's own seeding).
   std::variant<model_record, upload_refusal> insert_model(const new_model& m,
                                                           std::optional<upload_quota> quota);
@@ -100,9 +106,26 @@ class store {
   // ---- ladder
   // Active models, best first: rating, then lower deviation, then lower id.
   std::vector<ladder_row> ladder();
-  // Books ladder matches until `pending_target` ladder matches are pending or
-  // the matchmaker finds no pair. Returns how many it booked.
-  int top_up_ladder(int pending_target);
+
+  // ---- ladder facts (store_ladder.cpp)
+  ladder_state load_ladder();
+  // Books the match of pairing (first, second) on `engine_version`, its two
+  // bouts and the pairing's attempt, in one transaction. Nothing when the
+  // pairing is booked, played or failed already, or a model is retired.
+  std::optional<row_id> book_pairing(row_id first, row_id second, bool locating,
+                                     const std::string& engine_version);
+  // A refit's ratings and counters, and the history points of a new fact,
+  // in one transaction.
+  void write_fit(std::span<const model_fit> models, std::span<const rating_point> history);
+  // Facts of one model (any opponent, retired or not), newest first.
+  std::vector<ladder_fact> facts_of(row_id model_id);
+  std::vector<rating_point> rating_history(row_id model_id);
+  // Booked pairings of another engine version: their matches are voided and
+  // the pairings reopened, so facts carry the version that played them.
+  int void_stale_bookings(const std::string& engine_version);
+  std::vector<repeat_disagreement> repeat_disagreements();
+  // Done matches that are no pairing's fact (repeats from before 0005).
+  int unlinked_matches();
 
   // ---- bouts
   row_id enqueue_bout(const bout_spec& spec, int priority);
@@ -144,9 +167,7 @@ class store {
   league_progress advance_leagues();
 
  private:
-  void book_match(const std::string& kind, row_id a, row_id b, int priority);
   void complete_match(row_id match_id);
-  std::vector<ladder::candidate> candidates();
 
   std::mutex mutex_;
   SQLite::Database db_;

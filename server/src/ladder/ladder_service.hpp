@@ -1,0 +1,97 @@
+// The ladder's rules over the store: which facts count, the fit of ratings
+// to them, the matchmaker's bookings, and the views of it all (progress,
+// head-to-head matrix, a model's facts). docs/ladder.md.
+//
+// Threading: every method takes the service's mutex; the fit runs under it,
+// on the calling worker thread, never an IO thread (the handlers only read
+// the last fit). The store is called with the service's mutex held, never
+// the other way round. Ratings are written back in one transaction and the
+// ladder cache is invalidated after, so every snapshot shows one fit.
+//
+// Idle cost: once the matchmaker finds nothing worth playing, book() returns
+// at once without touching SQLite until a match settles, a model is uploaded
+// or retired.
+#pragma once
+
+#include <cstdint>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "ladder/ladder_cache.hpp"
+#include "ladder/matchmaker.hpp"
+#include "rating/rating_fit.hpp"
+#include "storage/store.hpp"
+
+namespace soda::server::ladder {
+
+struct service_settings {
+  std::string engine_version;
+  bool booking = true;  // false with --no-ladder: facts are still fitted
+  rating::fit_parameters fit;
+  matchmaking_parameters matchmaking;
+};
+
+struct fit_stats {
+  int models = 0, facts = 0, newton_steps = 0, cg_iterations = 0;
+  double seconds = 0;
+};
+
+class ladder_service {
+ public:
+  ladder_service(storage::store& store, ladder_cache& cache, service_settings settings);
+
+  // Once, before the workers start: voids bookings of another engine version,
+  // logs repeats left by an old database (and any that disagree), refits,
+  // writes back, and fills in the rating history of facts without one.
+  void start();
+  // From a worker with nothing queued: books matches until `pending_target`
+  // are pending or nothing is worth playing. Returns how many it booked.
+  int book(int pending_target);
+  // A ladder match settled (its fact is stored, or it failed): refit now.
+  void match_settled(storage::row_id match_id);
+  // An upload or a retirement: the next book() reloads and refits.
+  void models_changed();
+
+  bool idle();
+  fit_stats last_fit();
+  nlohmann::json progress_json();
+  // The head-to-head of the top `top` models, in ladder order.
+  nlohmann::json matrix_json(int top);
+  // Nothing when there is no such model.
+  std::optional<nlohmann::json> facts_json(storage::row_id model_id);
+
+ private:
+  struct counted_fact {
+    std::size_t fact = 0;  // into state_.facts
+    int lo = 0, hi = 0;    // dense indices
+    bool stale = false;
+  };
+  void reload(std::optional<storage::row_id> new_match);
+  void fill_history();
+  nlohmann::json progress_locked() const;
+  double expected(double rating, double opponent) const;
+  nlohmann::json fact_json(const storage::ladder_fact& f, storage::row_id me, double my_rating);
+
+  storage::store& store_;
+  ladder_cache& cache_;
+  service_settings settings_;
+
+  std::mutex mutex_;
+  bool dirty_ = true;
+  bool nothing_wanted_ = false;
+  storage::ladder_state state_;
+  std::unordered_map<storage::row_id, int> index_;
+  std::vector<counted_fact> counted_;  // one per pairing: its current fact, else the newest stale one
+  rating::fit_result fit_;
+  ladder_view view_;
+  std::vector<int> order_;  // dense indices in ladder order
+  int pending_ = 0, played_ = 0, failed_ = 0, stale_ = 0;
+  long long wanted_ = 0;
+  fit_stats stats_;
+};
+
+}  // namespace soda::server::ladder

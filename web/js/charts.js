@@ -93,19 +93,18 @@ function accessibleTable(models, cells) {
 /**
  * A rating history: points [{rating, uncertainty, cls, title}] oldest first, a line through the
  * ratings, the band rating ± uncertainty around it, a dot per point coloured by `cls`. The y range
- * follows the ratings with a margin; a band wider than that is clipped at the chart's edge (it
- * says "very unsure" just as well) so that early, wide bands do not flatten the line.
+ * holds every rating and the latest band whole (what the model's rating is now, and how sure);
+ * earlier, wider bands are clipped at the chart's edge (they say "very unsure" just as well)
+ * rather than flattening the line.
  */
 export function historyChart(points, width, { caption = "" } = {}) {
   const W = Math.round(Math.max(300, Math.min(900, width || 640))), H = W < 500 ? 180 : 220;
   const padL = 44, padR = 10, padT = 10, padB = 24;
-  let lo = Infinity, hi = -Infinity, rlo = Infinity, rhi = -Infinity;
-  for (const p of points) {
-    rlo = Math.min(rlo, p.rating); rhi = Math.max(rhi, p.rating);
-    lo = Math.min(lo, p.rating - (p.uncertainty || 0)); hi = Math.max(hi, p.rating + (p.uncertainty || 0));
-  }
-  const margin = Math.max(40, (rhi - rlo) * 0.6);
-  lo = Math.max(lo, rlo - margin); hi = Math.min(hi, rhi + margin);
+  const latest = points[points.length - 1];
+  let lo = latest.rating - (latest.uncertainty || 0), hi = latest.rating + (latest.uncertainty || 0);
+  for (const p of points) { lo = Math.min(lo, p.rating); hi = Math.max(hi, p.rating); }
+  const pad = (hi - lo) * 0.05;
+  lo -= pad; hi += pad;
   if (hi - lo < 50) { const c = (hi + lo) / 2; lo = c - 25; hi = c + 25; }
   const X = (i) => padL + (points.length > 1 ? i / (points.length - 1) : 0.5) * (W - padL - padR);
   const Y = (r) => padT + (1 - (r - lo) / (hi - lo)) * (H - padT - padB);

@@ -223,6 +223,10 @@ describe("web client in Chromium", { concurrency: false }, () => {
   test("TV: /api/tv plays bouts one after another", { timeout: 90000 }, async (t) => {
     const probe = await api.get("/api/tv");
     assert.equal(probe.status, 426, 'GET /api/tv without an upgrade answers 426');
+    // A ladder that has played all its pairings is quiet, and the TV with it: give it a bout to show.
+    const ladder = (await api.get("/api/ladder?limit=2")).json.ladder;
+    const r = await client(server.url, token).post("/api/bouts", { left: ladder[0].model.id, right: ladder[1].model.id, seconds: 8, live: true });
+    assert.equal(r.status, 202, r.text);
     await page.goto(`${server.url}/tv`);
     await page.waitForFunction(() => document.querySelector(".tv-title")?.textContent.includes("vs"), null, { timeout: 60000 });
     await page.waitForFunction(() => (Number(document.querySelector(".frame-counter").textContent.split("/")[0]) || 0) > 10, null, { timeout: 30000 });

@@ -6,7 +6,7 @@ import { test, describe, before, after } from "node:test";
 import assert from "node:assert/strict";
 import { decodeReplay, ReplayStream, ReplayError } from "../js/replay.js";
 import { xxh64 } from "../js/xxh64.js";
-import { startServer, client, waitFor } from "./helpers.mjs";
+import { startServer, client, register, waitFor } from "./helpers.mjs";
 
 // docs/replay-format.md section 10, byte for byte.
 const SPEC_HEX = `53 53 52 50 01 00 37 00 00 00 07 63 6c 61 73 73 69 63 00 03 00 00 00 00 00 90 8a 40
@@ -144,11 +144,19 @@ describe("replay stream decoder (section 8)", () => {
 
 describe("real replays from the server", () => {
   let server;
-  before(async () => { server = await startServer({ args: ["--seconds", "4", "--no-ladder", "--placement-matches", "2"] }); });
+  before(async () => { server = await startServer({ args: ["--seconds", "4", "--no-ladder"] }); });
   after(async () => { if (server) await server.stop(); });
 
   test("decoded trailers agree with the REST results, hash included", async () => {
     const api = client(server.url);
+    // Three challenges: with the ladder off no other bout is played (there is no placement).
+    const me = client(server.url, await register(server.url, "replays"));
+    const models = (await api.get("/api/models?limit=3")).json.models;
+    assert.equal(models.length, 3);
+    for (const [l, r] of [[0, 1], [1, 2], [2, 0]]) {
+      const posted = await me.post("/api/bouts", { left: models[l].id, right: models[r].id, seconds: 4 });
+      assert.equal(posted.status, 202, posted.text);
+    }
     const done = await waitFor(async () => {
       const r = await api.get("/api/bouts?limit=200");
       const d = r.json.bouts.filter((b) => b.status === "done");

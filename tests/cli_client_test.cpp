@@ -443,6 +443,31 @@ TEST(ClientFormat, ModelFacts) {
   for (std::string line; std::getline(lines, line);) EXPECT_LE(cli::display_width(line), 80u) << line;
 }
 
+TEST(ClientFormat, AModelOfTheFactsLadder) {
+  json m = model_object(4, "stilt_strider");
+  m["uncertainty"] = 256.43;
+  m["deviation"] = 256.43;
+  m["volatility"] = 0.0;  // left over from Glicko-2: not shown beside an uncertainty
+  m["rating"] = 1724.58;
+  m["facts"] = 4;
+  m["matches"] = 4;
+  m["wins"] = 2;
+  m["draws"] = 2;
+  m["rank"] = 1;
+  m["placement_remaining"] = 0;
+  const json facts = {{"model", {{"id", 4}, {"name", "stilt_strider"}, {"rating", 1724.58}, {"uncertainty", 256.43}}},
+                      {"facts", json::array()},
+                      {"history", json::array()}};
+  EXPECT_EQ(cli::format_model(m, facts),
+            "model 4: stilt_strider by alice\n"
+            "  size      12 masses, 20 springs, 8 muscles\n"
+            "  rating    1724.6 ± 256.4, rank 1\n"
+            "  record    4 facts, 2-2-0 (W-D-L)\n"
+            "  uploaded  2026-12-13T10:00:00Z\n"
+            "  hash      aaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaa\n"
+            "no ladder facts yet\n");
+}
+
 TEST(ClientFormat, AWideMatrixFitsEightyColumns) {
   json m = {{"models", json::array()}, {"cells", json::array()}};
   const int n = 64;
@@ -452,7 +477,8 @@ TEST(ClientFormat, AWideMatrixFitsEightyColumns) {
     for (int j = 0; j < n; ++j) row.push_back(i == j ? json(nullptr) : matrix_cell(1, i < j ? 1 : 0, 40, 0.5));
     m["cells"].push_back(row);
   }
-  m["cells"][0][1] = matrix_cell(1, 1, 40, 0.2);  // an upset: lower case
+  m["cells"][0][1] = matrix_cell(1, 1, 40, 0.2);        // an upset: lower case
+  m["cells"][1][0] = matrix_cell(1, 0, 10, 0.50000001);  // equals, give or take rounding: no upset
   const auto text = cli::format_ladder_matrix(m);
   std::istringstream lines(text);
   std::vector<std::string> all;
@@ -462,6 +488,7 @@ TEST(ClientFormat, AWideMatrixFitsEightyColumns) {
   }
   ASSERT_EQ(all.size(), 2u + 2u + n + 1u);
   EXPECT_EQ(all[4].substr(0, 22), " 1 model_with_… -wWW");
+  EXPECT_EQ(all[5].substr(0, 22), " 2 model_with_… L-WW");
   EXPECT_EQ(all.back(), "2016 of 2016 pairings among them played");
 }
 

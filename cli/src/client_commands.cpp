@@ -568,7 +568,8 @@ std::string format_model(const json& m, const json& facts) {
   out += "  size      " + text_of(m, "masses") + " masses, " + text_of(m, "springs") + " springs, " +
          text_of(m, "muscles") + " muscles\n";
   out += "  rating    " + rating_cell(m);
-  if (const auto v = m.find("volatility"); v != m.end() && v->is_number())
+  // Glicko-2's volatility means nothing to the ladder's fit, which sends an uncertainty instead.
+  if (const auto v = m.find("volatility"); v != m.end() && v->is_number() && !m.contains("uncertainty"))
     out += ", volatility " + fixed(v->get<double>(), 3);
   const std::string rank = text_of(m, "rank");
   out += rank.empty() ? ", unranked\n" : ", rank " + rank + "\n";

@@ -84,11 +84,13 @@ std::string leg_score(const json& fact, const char* side) {
 // The outcome from the row's side: "W", "D", "L" (1, 0.5, 0).
 char outcome_letter(double outcome) { return outcome > 0.75 ? 'W' : outcome < 0.25 ? 'L' : 'D'; }
 
-// An upset: the result went the other way than the fit expected.
+// An upset: the result went the other way than the fit expected. Past 0.5 by
+// more than the expected score's shown precision, so that a loss between two
+// equally rated models (expected 0.5 give or take rounding) is no upset.
 bool upset(const json& cell) {
   const auto e = cell.find("expected");
   if (e == cell.end() || !e->is_number()) return false;
-  return std::abs(number(cell, "outcome") - e->get<double>()) > 0.5;
+  return std::abs(number(cell, "outcome") - e->get<double>()) > 0.505;
 }
 
 std::string pad_left(const std::string& s, std::size_t width) {

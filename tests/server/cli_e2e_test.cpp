@@ -81,4 +81,55 @@ TEST_F(CliE2e, ErrorsAreOneSentenceWithANonZeroExitCode) {
   EXPECT_EQ(std::count(missing.err.begin(), missing.err.end(), '\n'), 1);
 }
 
+// The ladder of issue 13 through the CLI: four small creatures play their six
+// pairings and the ladder goes idle; `ladder`, `ladder --matrix` and
+// `models ID` show what the server holds.
+TEST(CliLadderE2e, TheLadderCompletesAndTheCliShowsItsFacts) {
+  temp_dir dir;
+  auto c = test_config(dir.path() / "ladder.db");
+  c.ladder_settings.seconds = 1;
+  running_server server(std::move(c));
+  const auto port = server.port();
+  const std::string url = "http://127.0.0.1:" + std::to_string(port);
+  const auto token = register_account(port, "alice");
+  for (const auto* name : {"inchworm", "caterpillar", "box_trotter", "pocket_tripod"})
+    ASSERT_EQ(upload(port, token, read_text(project_model_path(name))).status, 201u) << name;
+  const std::string done = "ladder (arena, 1 s): all 6 pairings played, none wanted, idle\n";
+  cli_result ladder;
+  ASSERT_TRUE(wait_for(
+      [&] {
+        ladder = run_cli(dir.path(), url, "ladder");
+        return ladder.code == 0 && ladder.out.ends_with(done);
+      },
+      120))
+      << ladder.out << ladder.err;
+  EXPECT_NE(ladder.out.find("RANK  RATING"), std::string::npos) << ladder.out;
+  const auto page = http_get(port, "/api/ladder").json();
+  ASSERT_EQ(page["ladder"].size(), 4u);
+  for (const auto& e : page["ladder"]) {
+    // Each row: its name and its record of three facts.
+    const std::string wdl = std::to_string(e["wins"].get<int>()) + "-" + std::to_string(e["draws"].get<int>()) + "-" +
+                            std::to_string(e["losses"].get<int>());
+    const auto row = ladder.out.find(wdl + "  " + e["model"]["name"].get<std::string>());
+    EXPECT_NE(row, std::string::npos) << wdl << "\n" << ladder.out;
+  }
+
+  const auto matrix = run_cli(dir.path(), url, "ladder --matrix --top 4");
+  ASSERT_EQ(matrix.code, 0) << matrix.err;
+  EXPECT_NE(matrix.out.find("head to head of the top 4"), std::string::npos) << matrix.out;
+  EXPECT_NE(matrix.out.find("6 of 6 pairings among them played"), std::string::npos) << matrix.out;
+
+  const auto first = page["ladder"][0]["model"]["id"].get<int>();
+  const auto model = run_cli(dir.path(), url, "models " + std::to_string(first));
+  ASSERT_EQ(model.code, 0) << model.err;
+  EXPECT_NE(model.out.find("ladder facts (3, newest first"), std::string::npos) << model.out;
+  EXPECT_NE(model.out.find("rating history (after each of its 3 facts"), std::string::npos) << model.out;
+  const auto facts = http_get(port, "/api/models/" + std::to_string(first) + "/facts").json();
+  for (const auto& f : facts["facts"])
+    EXPECT_NE(model.out.find(f["opponent"]["name"].get<std::string>()), std::string::npos) << model.out;
+  const auto as_json = run_cli(dir.path(), url, "models " + std::to_string(first) + " --json");
+  ASSERT_EQ(as_json.code, 0) << as_json.err;
+  EXPECT_EQ(nlohmann::json::parse(as_json.out)["ladder_facts"]["facts"].size(), 3u);
+}
+
 }  // namespace

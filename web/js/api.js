@@ -56,7 +56,6 @@ export async function request(path, opts = {}) {
 export const api = {
   ladder: (offset = 0, limit = 50) => request(`/api/ladder?offset=${offset}&limit=${limit}`),
   matrix: (top = 16) => request(`/api/ladder/matrix?top=${top}`),
-  progress: () => request("/api/ladder/progress"),
   model: (id) => request(`/api/models/${id}`),
   facts: (id) => request(`/api/models/${id}/facts`),
   modelXml: (id) => request(`/api/models/${id}/xml`, { as: "text" }),

@@ -18,8 +18,12 @@ export function svg(tag, attrs = {}, ...children) {
 /** "win" | "draw" | "loss" for an outcome of 1, 0.5 or 0. */
 export function outcomeName(outcome) { return outcome > 0.75 ? "win" : outcome < 0.25 ? "loss" : "draw"; }
 
-/** The result went the other way than the fit expected (|actual − expected| > 0.5). */
-export function isUpset(cell) { return typeof cell.expected === "number" && Math.abs(cell.outcome - cell.expected) > 0.5; }
+/**
+ * The result went the other way than the fit expected: |actual − expected| beyond 0.5 by more than
+ * the two decimals shown, so that a loss between equally rated models (0.5 give or take rounding)
+ * is no upset.
+ */
+export function isUpset(cell) { return typeof cell.expected === "number" && Math.abs(cell.outcome - cell.expected) > 0.505; }
 
 const clipText = (s, n) => (s.length > n ? s.slice(0, Math.max(1, n - 1)) + "…" : s);
 

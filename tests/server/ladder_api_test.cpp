@@ -89,8 +89,7 @@ TEST(LadderApi, ASmallLadderPlaysEachPairingOnceThenGoesIdle) {
   ASSERT_EQ(facts["facts"].size(), 4u);
   for (const auto& f : facts["facts"]) {
     ASSERT_EQ(f["legs"].size(), 2u);
-    EXPECT_EQ(f["legs"][0]["side"], "left");
-    EXPECT_EQ(f["legs"][1]["side"], "right");
+    EXPECT_NE(f["legs"][0]["side"], f["legs"][1]["side"]);  // sides swapped
     EXPECT_EQ(f["points"].get<int>(), f["legs"][0]["score"].get<int>() + f["legs"][1]["score"].get<int>());
     const int points = f["points"].get<int>();
     EXPECT_EQ(f["outcome"], points > 0 ? "win" : points < 0 ? "loss" : "draw");
@@ -100,6 +99,10 @@ TEST(LadderApi, ASmallLadderPlaysEachPairingOnceThenGoesIdle) {
     // The legs are the real bouts.
     const auto bout = http_get(port, "/api/bouts/" + std::to_string(f["legs"][0]["bout"].get<int>())).json();
     EXPECT_EQ(bout["match"], f["match"]);
+    const auto side = f["legs"][0]["side"].get<std::string>();
+    EXPECT_EQ(bout[side]["id"], id);
+    EXPECT_EQ(f["legs"][0]["score"].get<int>(),
+              side == "left" ? bout["result"]["score"].get<int>() : -bout["result"]["score"].get<int>());
   }
   EXPECT_EQ(facts["history"].size(), 4u);
   EXPECT_LE(facts["best_wins"].size(), 5u);

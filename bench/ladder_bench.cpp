@@ -4,6 +4,7 @@
 // baseline in the same run. docs/ladder.md has the results; build in Release.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <set>
 #include <utility>
@@ -31,7 +32,9 @@ struct synthetic_ladder {
 
   explicit synthetic_ladder(int n, int facts_per_model) : truth(static_cast<std::size_t>(n)) {
     for (auto& t : truth) t = (rng.uniform() - 0.5) * 6;
-    const auto target = static_cast<std::size_t>(n) * static_cast<std::size_t>(facts_per_model) / 2;
+    // At most the full round robin (the 27-model case is one, less a pairing).
+    const auto pairs = static_cast<std::size_t>(n) * static_cast<std::size_t>(n - 1) / 2;
+    const auto target = std::min(pairs - 1, static_cast<std::size_t>(n) * static_cast<std::size_t>(facts_per_model) / 2);
     while (facts.size() < target) add_random();
   }
   rating::fit_fact draw(int i, int j) {
@@ -54,7 +57,11 @@ void refit_after_one_fact(benchmark::State& state) {
   int steps = 0, cg = 0;
   for (auto _ : state) {
     state.PauseTiming();
-    ladder.facts.resize(base);
+    if (ladder.facts.size() > base) {
+      const auto& last = ladder.facts.back();
+      ladder.played.erase({std::min(last.i, last.j), std::max(last.i, last.j)});
+      ladder.facts.resize(base);
+    }
     while (ladder.facts.size() == base) ladder.add_random();
     state.ResumeTiming();
     const auto after = rating::fit(ladder.truth.size(), ladder.facts, &before);

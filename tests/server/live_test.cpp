@@ -313,6 +313,9 @@ TEST_F(LiveTest, AnIdleTvSaysSoOnceAndThenEveryFewSeconds) {
 
 TEST_F(LiveTest, TheTvShowsOneBoutAfterAnother) {
   start(true);
+  // The ladder of three models is three matches and then idle (each pairing
+  // is played once, docs/ladder.md): live challenges keep the TV busy.
+  for (int i = 0; i < 3; ++i) challenge(2, true, i % 3, (i + 1) % 3);
   ws_viewer tv(port, "/api/tv");
   const auto one = watch(tv, std::chrono::seconds(60));
   ASSERT_TRUE(one.result.has_value());

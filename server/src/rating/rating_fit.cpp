@@ -13,6 +13,7 @@ struct fact_terms {
   double expected = 0.5;
   double weight = 0;
   double p_draw = 0;
+  double d_eta = 0;  // dE/d log(nu)
   double log_p = 0;  // log probability of the observed score
 };
 
@@ -26,6 +27,7 @@ fact_terms terms(double d, double log_nu, double nu, double score) {
   t.expected = (ea + en / 2) / den;
   t.weight = (2 * ea * eb + en * (ea + eb) / 2) / (2 * den * den);
   t.p_draw = en / den;
+  t.d_eta = en * (eb - ea) / (2 * den * den);
   const double log_den = std::log(den);
   if (score == 1) {
     t.log_p = (d / 2 - m) - log_den;
@@ -46,6 +48,7 @@ struct gradient_state {
   std::vector<double> g;       // d log posterior / d strength
   std::vector<double> w;       // per fact
   std::vector<double> diag;    // Hessian diagonal (negated: positive)
+  std::vector<double> cross;   // d(-gradient_i)/d log(nu): the Hessian's strength-draw block
   double g_eta = 0, h_eta = 0;  // draw parameter
   double max_abs = 0;
 };
@@ -57,6 +60,7 @@ void evaluate(std::span<const double> s, double log_nu, std::span<const fit_fact
   const double nu = std::exp(log_nu);
   st.g.assign(n, 0);
   st.diag.assign(n, tau);
+  st.cross.assign(n, 0);
   st.w.resize(facts.size());
   double g_eta = 0, h_eta = 0;
   for (std::size_t f = 0; f < facts.size(); ++f) {
@@ -68,6 +72,8 @@ void evaluate(std::span<const double> s, double log_nu, std::span<const fit_fact
     st.w[f] = t.weight;
     st.diag[x.i] += t.weight;
     st.diag[x.j] += t.weight;
+    st.cross[x.i] += t.d_eta;
+    st.cross[x.j] -= t.d_eta;
     g_eta += (x.score == 0.5 ? 1.0 : 0.0) - t.p_draw;
     h_eta += t.p_draw * (1 - t.p_draw);
   }
@@ -236,7 +242,7 @@ fit_result fit(std::size_t n, std::span<const fit_fact> facts, const fit_result*
   }
   const double tau = prior_precision(p);
   gradient_state st;
-  std::vector<double> step, trial(n);
+  std::vector<double> step, coupling, trial(n);
   double current = log_posterior(out.strength, out.log_nu, facts, p);
   // Near the optimum a step's gain is below the sum's rounding: accept a
   // step that loses no more than that, so the loop ends on the gradient test.
@@ -250,25 +256,28 @@ fit_result fit(std::size_t n, std::span<const fit_fact> facts, const fit_result*
       break;
     }
     ++out.newton_steps;
-    // Newton on the strengths (the posterior is concave in them), with
-    // step halving in case a far start overshoots ...
+    // One Newton step on strengths and log(nu) together (the posterior is
+    // concave in both), by block elimination: with H the strengths' block
+    // and c its column against log(nu), x1 = H^-1 g and x2 = H^-1 c give
+    // d_eta = (g_eta - c.x1) / (h_eta - c.x2) and d = x1 - x2 d_eta.
     out.cg_iterations += solve(facts, st, tau, st.g, step, p);
+    out.cg_iterations += solve(facts, st, tau, st.cross, coupling, p);
+    double c_x1 = 0, c_x2 = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      c_x1 += st.cross[i] * step[i];
+      c_x2 += st.cross[i] * coupling[i];
+    }
+    const double schur = st.h_eta - c_x2;
+    const double eta_step = schur > 0 ? std::clamp((st.g_eta - c_x1) / schur, -2.0, 2.0) : 0.0;
+    for (std::size_t i = 0; i < n; ++i) step[i] -= coupling[i] * eta_step;
+    // Halve the step if the posterior would fall (only from a far start).
     double t = 1;
     for (int halvings = 0; halvings < 40; ++halvings, t /= 2) {
       for (std::size_t i = 0; i < n; ++i) trial[i] = out.strength[i] + t * step[i];
-      const double value = log_posterior(trial, out.log_nu, facts, p);
+      const double value = log_posterior(trial, out.log_nu + t * eta_step, facts, p);
       if (no_worse(value)) {
         out.strength.swap(trial);
-        current = value;
-        break;
-      }
-    }
-    // ... then one Newton step on log(nu), concave too.
-    double eta_step = std::clamp(st.g_eta / st.h_eta, -2.0, 2.0);
-    for (int halvings = 0; halvings < 40; ++halvings, eta_step /= 2) {
-      const double value = log_posterior(out.strength, out.log_nu + eta_step, facts, p);
-      if (no_worse(value)) {
-        out.log_nu += eta_step;
+        out.log_nu += t * eta_step;
         current = value;
         break;
       }

@@ -314,9 +314,10 @@ TEST_F(LiveTest, AnIdleTvSaysSoOnceAndThenEveryFewSeconds) {
 TEST_F(LiveTest, TheTvShowsOneBoutAfterAnother) {
   start(true);
   // The ladder of three models is three matches and then idle (each pairing
-  // is played once, docs/ladder.md): live challenges keep the TV busy.
-  for (int i = 0; i < 3; ++i) challenge(2, true, i % 3, (i + 1) % 3);
+  // is played once, docs/ladder.md): a live challenge before each bout the
+  // test watches keeps the TV busy.
   ws_viewer tv(port, "/api/tv");
+  challenge(4, true, 0, 1);
   const auto one = watch(tv, std::chrono::seconds(60));
   ASSERT_TRUE(one.result.has_value());
   ASSERT_TRUE(one.bout_message.has_value());
@@ -325,11 +326,13 @@ TEST_F(LiveTest, TheTvShowsOneBoutAfterAnother) {
   const auto first_id = (*one.result)["bout"]["id"];
   // The channel stays open and goes on with the next bout.
   ws_viewer* same = &tv;
+  challenge(4, true, 1, 2);
   const auto two = watch(*same, std::chrono::seconds(60));
   ASSERT_TRUE(two.result.has_value());
   EXPECT_NE((*two.result)["bout"]["id"], first_id);
   EXPECT_EQ(two.decode_error, "");
   // The CLI's tv, told to stop after one bout, prints that bout's JSON.
+  challenge(4, true, 2, 0);
   const auto cli = run_cli(dir.path(), "http://127.0.0.1:" + std::to_string(port),
                            "tv --bouts 1 --json");
   EXPECT_EQ(cli.code, 0) << cli.err;

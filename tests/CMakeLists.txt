@@ -40,6 +40,8 @@ if(SODA_BUILD_SERVER)
     server/server_fixture.cpp
     server/rating_test.cpp
     server/store_test.cpp
+    server/ladder_store_test.cpp
+    server/ladder_api_test.cpp
     server/api_test.cpp
     server/edges_test.cpp
     server/hostile_input_test.cpp

@@ -28,6 +28,7 @@
 #include "http/edge_limits.hpp"
 #include "http/listener.hpp"
 #include "ladder/ladder_cache.hpp"
+#include "ladder/ladder_service.hpp"
 #include "leagues/league_scheduler.hpp"
 #include "live/live_service.hpp"
 #include "metrics.hpp"
@@ -61,6 +62,7 @@ class app {
   storage::store store_;
   metrics metrics_;
   ladder::ladder_cache ladder_;
+  ladder::ladder_service ladder_service_;
   bouts::model_cache models_;
   bouts::worker_pool pool_;
   leagues::league_scheduler leagues_;

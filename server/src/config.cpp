@@ -71,7 +71,7 @@ std::optional<config> parse_config(int argc, const char* const* argv, int& exit_
       ->check(CLI::Range(1, max_bout_seconds))
       ->capture_default_str();
   app.add_option("--placement-matches", c.ladder_settings.placement_matches,
-                 "Placement matches a new model plays")
+                 "Facts a model needs to stop being provisional")
       ->envname("SODASUMO_PLACEMENT_MATCHES")
       ->check(CLI::Range(0, 50))
       ->capture_default_str();

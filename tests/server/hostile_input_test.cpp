@@ -14,6 +14,7 @@
 #include <ctime>
 
 #include "server_fixture.hpp"
+#include "storage/database.hpp"
 #include "soda/model_xml.hpp"
 #include "soda/utf8.hpp"
 
@@ -310,27 +311,27 @@ TEST_F(HostileInputTest, ALockedDatabaseIsA503NotAnAbort) {
 TEST(StoredNames, NamesThatAreNotUtf8AreRepairedOnStart) {
   temp_dir dir;
   const auto path = dir.path() / "old.db";
-  std::string xml = read_text(project_model_path("bulldozer"));
-  long long model = 0;
+  const std::string xml = read_text(project_model_path("bulldozer"));
+  const long long model = 1;
   {
-    auto c = test_config(path);
-    c.ladder = false;
-    c.ladder_settings.placement_matches = 0;
-    running_server s(std::move(c));
-    const auto token = register_account(s.port(), "carol");
-    const auto r = upload(s.port(), token, xml, "plain");
-    ASSERT_EQ(r.status, 201u) << r.body;
-    model = r.json()["id"].get<long long>();
-    const auto l = http_post(s.port(), "/api/leagues",
-                             R"({"name":"league","start_at":")" + tomorrow() + R"("})", bearer(token));
-    ASSERT_EQ(l.status, 201u) << l.body;
-  }
-  {
-    // As the server before migration 0004 left it: schema 3, raw bytes.
-    SQLite::Database raw(path.string(), SQLite::OPEN_READWRITE);
-    raw.exec("UPDATE models SET name = CAST(X'636166E9' AS TEXT)");         // "caf\xe9"
-    raw.exec("UPDATE leagues SET name = CAST(X'4C696761C0AF' AS TEXT)");    // "Liga" and an overlong '/'
-    raw.exec("PRAGMA user_version = 3");
+    // As a server before migration 0004 left it: schema 3, and raw bytes
+    // stored by the edges that did not check them.
+    auto raw = soda::server::storage::open_database(path.string(),
+                                              soda::server::storage::embedded_migrations().first(3));
+    raw.exec("INSERT INTO accounts(id, name, token_hash) VALUES (1, 'carol', X'00')");
+    SQLite::Statement m(raw,
+                        "INSERT INTO models(id, owner_id, name, xml, canonical_hash, masses, springs, "
+                        "muscles, rating, deviation, volatility) "
+                        "VALUES (1, 1, CAST(X'636166E9' AS TEXT), ?, 'hash', 1, 1, 1, 1500, 350, 0.06)");  // "caf\xe9"
+    m.bind(1, xml);
+    m.exec();
+    SQLite::Statement l(raw,
+                        "INSERT INTO leagues(owner_id, name, ruleset, seconds, start_at, round_interval, "
+                        "recurrence, max_entries, series_id) "
+                        "VALUES (1, CAST(X'4C696761C0AF' AS TEXT), 'arena', 60, ?, 3600, 'none', 16, 1)");  // "Liga" and an overlong '/'
+    l.bind(1, "2099-01-01T00:00:00.000Z");
+    l.exec();
+    ASSERT_EQ(soda::server::storage::schema_version(raw), 3);
   }
   auto c = test_config(path);
   c.ladder = false;

@@ -42,14 +42,6 @@ std::string env(const char* name) {
   return v ? v : "";
 }
 
-// Text of a field that may be a string, a number or absent.
-std::string text_of(const json& j, const char* key) {
-  const auto it = j.find(key);
-  if (it == j.end() || it->is_null()) return "";
-  if (it->is_string()) return it->get<std::string>();
-  return it->dump();
-}
-
 std::string fixed(double v, int decimals) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
@@ -484,6 +476,13 @@ std::optional<std::int64_t> parse_id(const std::string& text) {
   }
   if (v == 0) return std::nullopt;
   return v;
+}
+
+std::string text_of(const json& j, const char* key) {
+  const auto it = j.find(key);
+  if (it == j.end() || it->is_null()) return "";
+  if (it->is_string()) return it->get<std::string>();
+  return it->dump();
 }
 
 std::string sentence(std::string text) {

@@ -55,6 +55,9 @@ cli_error api_error(const http::response& r, const http::server_url& server, con
 // Appends a full stop unless the text already ends a sentence.
 std::string sentence(std::string text);
 
+// Text of a field that may be a string, a number or absent ("" then).
+std::string text_of(const nlohmann::json& j, const char* key);
+
 struct column {
   std::string title;
   bool right_aligned = false;

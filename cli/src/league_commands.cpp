@@ -17,13 +17,6 @@ namespace {
 
 using nlohmann::json;
 
-std::string text_of(const json& j, const char* key) {
-  const auto it = j.find(key);
-  if (it == j.end() || it->is_null()) return "";
-  if (it->is_string()) return it->get<std::string>();
-  return it->dump();
-}
-
 json expect_json(const http::response& r, const http::server_url& server) {
   if (r.status < 200 || r.status > 299) throw api_error(r, server);
   auto j = json::parse(r.body, nullptr, false);

@@ -29,13 +29,16 @@
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
+#include "bouts/bout_runner.hpp"
 #include "bouts/model_cache.hpp"
 #include "bouts/replay_cache.hpp"
+#include "bouts/replay_queue.hpp"
 #include "bouts/replay_service.hpp"
 #include "bouts/worker_pool.hpp"
 #include "config.hpp"
 #include "http/api.hpp"
 #include "ladder/ladder_cache.hpp"
+#include "ladder/ladder_service.hpp"
 #include "live/live_service.hpp"
 #include "metrics.hpp"
 #include "soda/model_hash.hpp"
@@ -62,9 +65,11 @@ struct harness {
   srv::storage::store store;
   srv::metrics stats;
   srv::ladder::ladder_cache ladder;
+  srv::ladder::ladder_service ladder_facts;
   srv::bouts::model_cache models;
   srv::bouts::worker_pool pool;
   srv::bouts::replay_cache replay_cache;
+  srv::bouts::replay_queue replay_queue;
   srv::bouts::replay_service replays;
   boost::asio::io_context ioc;
   srv::live::live_service live;
@@ -92,12 +97,14 @@ struct harness {
         store(settings.database, settings.ladder_settings),
         stats(http::api::route_names()),
         ladder(store),
+        ladder_facts(store, ladder, {std::string(srv::bouts::engine_version), false, {}, {}}),
         models(store),
         pool(store, models, stats, {1, false, 0}, nullptr),
         replay_cache(1 << 20),
-        replays(store, models, pool, replay_cache),
+        replay_queue({1, 16, 10}),  // never started: the store has no finished bout to replay
+        replays(store, models, replay_queue, replay_cache),
         live(ioc, store, replays, stats, {4, 16}),
-        api({settings, store, ladder, pool, replays, stats, live}) {
+        api({settings, store, ladder, pool, replays, stats, live, ladder_facts}) {
     const auto account = store.create_account("fuzzer", srv::token_hash("sst_fuzz"));
     const std::string xml = SODA_FUZZ_SEED_MODEL;
     std::ifstream in(xml, std::ios::binary);
@@ -117,6 +124,7 @@ struct harness {
     spec.left_id = m.id;
     spec.right_id = m.id;
     store.enqueue_bout(spec, srv::storage::priority_challenge);
+    ladder_facts.start();
   }
   ~harness() {
     std::error_code ec;

@@ -287,6 +287,9 @@ TEST_F(HostileInputTest, IntegersBeyondTheirRangeAreRefusedNeverTruncated) {
 
 TEST_F(HostileInputTest, ALockedDatabaseIsA503NotAnAbort) {
   SQLite::Database holder(db().string(), SQLite::OPEN_READWRITE);
+  // The server may be writing as the test starts (the ladder's first fit):
+  // wait for it, as the server itself would.
+  holder.setBusyTimeout(10000);
   holder.exec("BEGIN EXCLUSIVE");
   const auto started = std::chrono::steady_clock::now();
   const auto r = http_post(port, "/api/accounts", R"({"name":"bob"})");

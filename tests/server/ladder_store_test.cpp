@@ -12,7 +12,7 @@
 
 #include "ladder/ladder_cache.hpp"
 #include "ladder/ladder_service.hpp"
-#include "server_fixture.hpp"
+#include "store_fixture.hpp"
 #include "storage/database.hpp"
 #include "storage/migrations.hpp"
 #include "storage/store.hpp"
@@ -22,21 +22,7 @@ namespace {
 using namespace soda::server::storage;
 namespace ladder = soda::server::ladder;
 
-struct LadderStoreTest : ::testing::Test {
-  soda::test::temp_dir dir;
-  std::string db = (dir.path() / "test.db").string();
-
-  static new_model fake_model(row_id owner, int n) {
-    return {owner, "m" + std::to_string(n), "<xml/>", "hash" + std::to_string(n), 3, 2, 1};
-  }
-  static stored_result result(int score) {
-    stored_result r;
-    r.score = score;
-    r.winner = score > 0 ? "left" : score < 0 ? "right" : "draw";
-    r.frames = 501;
-    r.trajectory_hash = "0123456789abcdef";
-    return r;
-  }
+struct LadderStoreTest : soda::test::store_fixture {
   static void add_models(store& s, int n) {
     const auto a = s.create_account("alice", "h");
     for (int i = 1; i <= n; ++i) s.insert_model(fake_model(a->id, i), std::nullopt);

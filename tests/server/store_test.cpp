@@ -4,7 +4,7 @@
 
 #include <SQLiteCpp/Database.h>
 
-#include "server_fixture.hpp"
+#include "store_fixture.hpp"
 #include "storage/database.hpp"
 #include "storage/store.hpp"
 #include "tokens.hpp"
@@ -13,22 +13,7 @@ namespace {
 
 using namespace soda::server::storage;
 
-struct StoreTest : ::testing::Test {
-  soda::test::temp_dir dir;
-  std::string db = (dir.path() / "test.db").string();
-
-  static new_model fake_model(row_id owner, int n) {
-    return {owner, "m" + std::to_string(n), "<xml/>", "hash" + std::to_string(n), 3, 2, 1};
-  }
-  static stored_result result(int score) {
-    stored_result r;
-    r.score = score;
-    r.winner = score > 0 ? "left" : score < 0 ? "right" : "draw";
-    r.frames = 501;
-    r.trajectory_hash = "0123456789abcdef";
-    return r;
-  }
-};
+using StoreTest = soda::test::store_fixture;
 
 TEST_F(StoreTest, MigratesToTheNewestVersionOnceAndRefusesANewerFile) {
   { store s(db, {}); }

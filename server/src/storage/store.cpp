@@ -5,6 +5,7 @@
 #include <SQLiteCpp/Statement.h>
 #include <SQLiteCpp/Transaction.h>
 
+#include "storage/bout_rows.hpp"
 #include "storage/database.hpp"
 
 namespace soda::server::storage {
@@ -140,6 +141,19 @@ void bind_optional(Statement& q, int index, const std::optional<row_id>& v) {
 }
 
 }  // namespace
+
+void bind_bout_spec(Statement& q, const bout_spec& s, int priority) {
+  q.bind(1, s.kind);
+  q.bind(2, priority);
+  q.bind(3, s.left_id);
+  q.bind(4, s.right_id);
+  q.bind(5, s.ruleset);
+  q.bind(6, s.seconds);
+  q.bind(7, s.left_dir);
+  q.bind(8, s.right_dir);
+  bind_optional(q, 9, s.requested_by);
+  q.bind(10, s.live ? 1 : 0);
+}
 
 store::store(const std::string& path, ladder_settings settings)
     : db_(open_database(path)), settings_(std::move(settings)) {}
@@ -421,16 +435,7 @@ row_id store::enqueue_bout(const bout_spec& s, int priority) {
   Statement q(db_,
               "INSERT INTO bouts(kind, priority, left_id, right_id, ruleset, seconds, left_dir, "
               "right_dir, requested_by, live) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
-  q.bind(1, s.kind);
-  q.bind(2, priority);
-  q.bind(3, s.left_id);
-  q.bind(4, s.right_id);
-  q.bind(5, s.ruleset);
-  q.bind(6, s.seconds);
-  q.bind(7, s.left_dir);
-  q.bind(8, s.right_dir);
-  bind_optional(q, 9, s.requested_by);
-  q.bind(10, s.live ? 1 : 0);
+  bind_bout_spec(q, s, priority);
   q.exec();
   return db_.getLastInsertRowid();
 }

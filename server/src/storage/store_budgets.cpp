@@ -4,6 +4,7 @@
 #include <SQLiteCpp/Statement.h>
 #include <SQLiteCpp/Transaction.h>
 
+#include "storage/bout_rows.hpp"
 #include "storage/store.hpp"
 
 namespace soda::server::storage {
@@ -17,16 +18,7 @@ std::optional<row_id> store::enqueue_challenge(const bout_spec& s, int max_queue
       "requested_by, live) SELECT ?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10 "
       "WHERE ?9 IS NULL OR (SELECT count(*) FROM bouts WHERE requested_by = ?9 "
       "AND status IN ('queued', 'running')) < ?11");
-  q.bind(1, s.kind);
-  q.bind(2, priority_challenge);
-  q.bind(3, s.left_id);
-  q.bind(4, s.right_id);
-  q.bind(5, s.ruleset);
-  q.bind(6, s.seconds);
-  q.bind(7, s.left_dir);
-  q.bind(8, s.right_dir);
-  if (s.requested_by) q.bind(9, *s.requested_by); else q.bind(9);
-  q.bind(10, s.live ? 1 : 0);
+  bind_bout_spec(q, s, priority_challenge);
   q.bind(11, max_queued);
   if (q.exec() == 0) return std::nullopt;
   const row_id id = db_.getLastInsertRowid();

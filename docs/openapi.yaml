@@ -46,12 +46,12 @@ components:
         application/json:
           schema: {$ref: '#/components/schemas/Error'}
     internal:
-      description: A bug in the server (code `internal`); the error is in its log, and the server goes on
+      description: "A bug in the server (code `internal`); the error is in its log, and the server goes on"
       content:
         application/json:
           schema: {$ref: '#/components/schemas/Error'}
     busy:
-      description: The database stayed locked past its busy timeout (code `busy`); try again after Retry-After
+      description: "The database stayed locked past its busy timeout (code `busy`); try again after Retry-After"
       headers:
         Retry-After: {schema: {type: integer}, description: seconds}
       content:
@@ -76,34 +76,62 @@ components:
       content:
         application/json:
           schema: {$ref: '#/components/schemas/Error'}
+  # Every object the server sends is closed (additionalProperties: false) and
+  # lists the fields it always sends as required; web/test/contract/ checks each
+  # answer the tests receive against these. OpenAPI 3.0 cannot close an allOf,
+  # so the *Detail schemas repeat the fields of the schema they extend, and a
+  # nullable reference is anyOf the schema and null (3.0.3: nullable only
+  # widens a `type` beside it).
   schemas:
+    NullValue:
+      description: JSON null (for a nullable reference)
+      type: object
+      nullable: true
+      enum: [null]
     Error:
       type: object
+      additionalProperties: false
       required: [error]
       properties:
         error:
           type: object
+          additionalProperties: false
           required: [code, message]
           properties:
-            code: {type: string, example: invalid_model}
-            message: {type: string, example: "Spring#1 (line 30): end 'b' refers to Mass#9, which does not exist"}
+            code: {type: string, pattern: '^[a-z][a-z0-9_]*$', example: invalid_model}
+            message: {type: string, minLength: 1, example: "Spring#1 (line 30): end 'b' refers to Mass#9, which does not exist"}
             where: {type: string, example: "Spring#1 (line 30)"}
             existing_id: {type: integer}
             retry_after: {type: integer, description: seconds}
     Account:
       type: object
+      additionalProperties: false
+      required: [id, name, created]
       properties:
         id: {type: integer}
         name: {type: string}
         created: {type: string, format: date-time}
         token: {type: string, description: "only in the answer to POST /api/accounts", example: "sst_0123...(64 hex)"}
+        admin: {type: boolean, enum: [false], description: "only in the answer to GET /api/accounts/me"}
+        models: {type: integer, description: "only in the answer to GET /api/accounts/me: its models"}
+    Admin:
+      type: object
+      additionalProperties: false
+      required: [admin]
+      properties:
+        admin: {type: boolean, enum: [true]}
     Owner:
       type: object
+      additionalProperties: false
+      required: [id, name]
       properties:
         id: {type: integer}
         name: {type: string}
     Model:
       type: object
+      additionalProperties: false
+      required: [id, name, owner, masses, springs, muscles, hash, created, retired, retired_at, rating, uncertainty,
+                 deviation, volatility, facts, matches, wins, draws, losses, placement_remaining, rank]
       properties:
         id: {type: integer}
         name: {type: string}
@@ -111,12 +139,12 @@ components:
         masses: {type: integer}
         springs: {type: integer}
         muscles: {type: integer}
-        hash: {type: string, description: canonical content hash, 32 hex digits}
+        hash: {type: string, pattern: '^[0-9a-f]{32}$', description: "canonical content hash, 32 hex digits"}
         created: {type: string, format: date-time}
         retired: {type: boolean}
         retired_at: {type: string, format: date-time, nullable: true}
         rating: {type: number, description: "the fit's rating, Elo scale, mean 1500 (docs/ladder.md)"}
-        uncertainty: {type: number, description: one standard deviation of the rating (Laplace), rating points}
+        uncertainty: {type: number, description: "one standard deviation of the rating (Laplace), rating points"}
         deviation: {type: number, description: alias of uncertainty}
         volatility: {type: number, description: unused since the fit replaced Glicko-2 (0)}
         facts: {type: integer, description: "pairings played, one match each"}
@@ -127,40 +155,70 @@ components:
         placement_remaining: {type: integer, description: always 0 (a newcomer locates itself by bisection instead)}
         rank: {type: integer, nullable: true}
     ModelDetail:
-      allOf:
-        - $ref: '#/components/schemas/Model'
-        - type: object
-          properties:
-            recent_bouts:
-              type: array
-              items: {$ref: '#/components/schemas/Bout'}
-            matches_history:
-              type: array
-              items: {$ref: '#/components/schemas/MatchSummary'}
+      description: "A Model (its fields repeated: OpenAPI 3.0 cannot close an allOf) with its recent bouts and matches"
+      type: object
+      additionalProperties: false
+      required: [id, name, owner, masses, springs, muscles, hash, created, retired, retired_at, rating, uncertainty,
+                 deviation, volatility, facts, matches, wins, draws, losses, placement_remaining, rank,
+                 recent_bouts, matches_history]
+      properties:
+        id: {type: integer}
+        name: {type: string}
+        owner: {$ref: '#/components/schemas/Owner'}
+        masses: {type: integer}
+        springs: {type: integer}
+        muscles: {type: integer}
+        hash: {type: string, pattern: '^[0-9a-f]{32}$', description: "canonical content hash, 32 hex digits"}
+        created: {type: string, format: date-time}
+        retired: {type: boolean}
+        retired_at: {type: string, format: date-time, nullable: true}
+        rating: {type: number}
+        uncertainty: {type: number}
+        deviation: {type: number}
+        volatility: {type: number}
+        facts: {type: integer}
+        matches: {type: integer}
+        wins: {type: integer}
+        draws: {type: integer}
+        losses: {type: integer}
+        placement_remaining: {type: integer}
+        rank: {type: integer, nullable: true}
+        recent_bouts:
+          type: array
+          items: {$ref: '#/components/schemas/Bout'}
+        matches_history:
+          type: array
+          items: {$ref: '#/components/schemas/MatchSummary'}
     MatchSummary:
       type: object
+      additionalProperties: false
+      required: [id, kind, opponent, result, points, rating_before, rating_after, deviation_after, finished]
       properties:
         id: {type: integer}
         kind: {type: string, enum: [placement, ladder]}
         opponent: {type: integer}
-        result: {type: string, enum: [win, draw, loss]}
-        points: {type: integer, description: this model's score margin over both legs}
-        rating_before: {type: number}
-        rating_after: {type: number}
-        deviation_after: {type: number}
-        finished: {type: string, format: date-time}
+        result: {type: string, enum: [win, draw, loss, none], description: "none: not played yet"}
+        points: {type: integer, nullable: true, description: "this model's score margin over both legs; null until played"}
+        rating_before: {type: number, nullable: true}
+        rating_after: {type: number, nullable: true}
+        deviation_after: {type: number, nullable: true}
+        finished: {type: string, format: date-time, nullable: true}
     LadderEntry:
       type: object
+      additionalProperties: false
+      required: [rank, model, rating, uncertainty, facts, wins, draws, losses, provisional, stale_facts, deviation, matches]
       properties:
         rank: {type: integer}
         model:
           type: object
+          additionalProperties: false
+          required: [id, name, owner]
           properties:
             id: {type: integer}
             name: {type: string}
             owner: {$ref: '#/components/schemas/Owner'}
-        rating: {type: number, description: Elo scale, mean 1500}
-        uncertainty: {type: number, description: one standard deviation, rating points}
+        rating: {type: number, description: "Elo scale, mean 1500"}
+        uncertainty: {type: number, description: "one standard deviation, rating points"}
         facts: {type: integer}
         wins: {type: integer}
         draws: {type: integer}
@@ -171,6 +229,10 @@ components:
         matches: {type: integer, description: alias of facts}
     LadderProgress:
       type: object
+      additionalProperties: false
+      required: [state, active_models, pairings_possible, pairings_played, pairings_stale, pairings_booked,
+                 pairings_failed, pairings_wanted, round_robin_limit, budget, provisional_facts, draw_parameter,
+                 ruleset, seconds, engine_version]
       properties:
         state: {type: string, enum: [busy, idle], description: "idle: nothing pending and nothing worth playing; the workers sleep"}
         active_models: {type: integer}
@@ -178,7 +240,7 @@ components:
         pairings_played: {type: integer, description: facts on the current engine version}
         pairings_stale: {type: integer, description: pairings whose only fact is from an older engine version}
         pairings_booked: {type: integer, description: matches pending}
-        pairings_failed: {type: integer, description: gave up after the retry limit; count as nothing}
+        pairings_failed: {type: integer, description: "gave up after the retry limit; count as nothing"}
         pairings_wanted: {type: integer, description: "the matchmaker still wants these played (booked ones included)"}
         round_robin_limit: {type: integer, description: up to this many active models every pairing is played}
         budget: {type: integer, description: facts per model a larger ladder aims at}
@@ -190,6 +252,8 @@ components:
     MatrixCell:
       type: object
       nullable: true
+      additionalProperties: false
+      required: [match, outcome, points, expected, stale]
       properties:
         match: {type: integer}
         outcome: {type: number, enum: [0, 0.5, 1], description: "for the row's model"}
@@ -198,10 +262,14 @@ components:
         stale: {type: boolean}
     Fact:
       type: object
+      additionalProperties: false
+      required: [match, opponent, legs, points, outcome, expected, surprise, engine_version, stale, finished]
       properties:
         match: {type: integer}
         opponent:
           type: object
+          additionalProperties: false
+          required: [id, name, rating]
           properties:
             id: {type: integer}
             name: {type: string}
@@ -210,11 +278,13 @@ components:
           type: array
           items:
             type: object
+            additionalProperties: false
+            required: [bout, side, score]
             properties:
               bout: {type: integer}
               side: {type: string, enum: [left, right]}
               score: {type: integer, description: "the bout's score from this model's side"}
-        points: {type: integer, description: this model's match points}
+        points: {type: integer, description: "this model's match points"}
         outcome: {type: string, enum: [win, draw, loss]}
         expected: {type: number, description: "the fit's expected score (win 1, draw 0.5)"}
         surprise: {type: number, description: actual score minus expected}
@@ -223,17 +293,23 @@ components:
         finished: {type: string, format: date-time}
     Side:
       type: object
+      additionalProperties: false
+      required: [id, name]
       properties:
         id: {type: integer}
         name: {type: string}
     Turn:
       type: object
+      additionalProperties: false
+      required: [flipped, inverted, mirrored]
       properties:
         flipped: {type: boolean}
         inverted: {type: boolean}
         mirrored: {type: boolean}
     Result:
       type: object
+      additionalProperties: false
+      required: [score, winner, frames, contact, trajectory_hash, left, right, tunnelled]
       properties:
         score: {type: integer, description: "> 0 the left model won by that much, < 0 the right"}
         winner: {type: string, enum: [left, right, draw]}
@@ -241,15 +317,20 @@ components:
         contact:
           type: object
           nullable: true
+          additionalProperties: false
+          required: [frame, x]
           properties:
             frame: {type: integer}
             x: {type: number}
-        trajectory_hash: {type: string, description: XXH3-64 of every frame, 16 hex digits}
+        trajectory_hash: {type: string, pattern: '^[0-9a-f]{16}$', description: "XXH3-64 of every frame, 16 hex digits"}
         left: {$ref: '#/components/schemas/Turn'}
         right: {$ref: '#/components/schemas/Turn'}
         tunnelled: {type: integer}
     Bout:
       type: object
+      additionalProperties: false
+      required: [id, kind, match, leg, status, live, left, right, ruleset, seconds, directions, created, started,
+                 finished, engine_version, result, error]
       properties:
         id: {type: integer}
         kind: {type: string, enum: [challenge, placement, ladder, league]}
@@ -264,6 +345,8 @@ components:
         seconds: {type: integer}
         directions:
           type: object
+          additionalProperties: false
+          required: [left, right]
           properties:
             left: {type: string, enum: [as-saved, inverted, mirrored, auto]}
             right: {type: string, enum: [as-saved, inverted, mirrored, auto]}
@@ -272,12 +355,18 @@ components:
         finished: {type: string, format: date-time, nullable: true}
         engine_version: {type: string, nullable: true}
         result:
-          allOf: [{$ref: '#/components/schemas/Result'}]
-          nullable: true
+          description: "null until the bout is done (and while it is broadcast)"
+          anyOf:
+            - $ref: '#/components/schemas/Result'
+            - $ref: '#/components/schemas/NullValue'
         error: {type: string, nullable: true}
     League:
       type: object
       description: One season of a league (docs/leagues.md)
+      additionalProperties: false
+      required: [id, name, owner, ruleset, seconds, start_at, round_interval, recurrence, max_entries, entry_count,
+                 status, reason, season, series, previous, next, rounds, current_round, next_round_due, created,
+                 started, finished, url]
       properties:
         id: {type: integer}
         name: {type: string}
@@ -304,6 +393,8 @@ components:
         url: {type: string}
     LeagueEntry:
       type: object
+      additionalProperties: false
+      required: [model, owner, entered, retired]
       properties:
         model: {$ref: '#/components/schemas/Side'}
         owner: {$ref: '#/components/schemas/Owner'}
@@ -311,52 +402,164 @@ components:
         retired: {type: boolean}
         league: {type: integer, description: only in the answer to POST .../entries}
     LeagueDetail:
-      allOf:
-        - {$ref: '#/components/schemas/League'}
-        - type: object
-          properties:
-            entries:
-              type: array
-              items: {$ref: '#/components/schemas/LeagueEntry'}
-            schedule:
-              type: array
-              items:
-                type: object
-                properties:
-                  round: {type: integer}
-                  due: {type: string, format: date-time}
-                  status: {type: string, enum: [scheduled, playing, done]}
-                  fixtures:
-                    type: array
-                    items:
+      description: "A League (its fields repeated: OpenAPI 3.0 cannot close an allOf) with its entries, schedule and standings"
+      type: object
+      additionalProperties: false
+      required: [id, name, owner, ruleset, seconds, start_at, round_interval, recurrence, max_entries, entry_count,
+                 status, reason, season, series, previous, next, rounds, current_round, next_round_due, created,
+                 started, finished, url, entries, schedule, standings]
+      properties:
+        id: {type: integer}
+        name: {type: string}
+        owner: {$ref: '#/components/schemas/Owner'}
+        ruleset: {type: string, enum: [classic, arena]}
+        seconds: {type: integer}
+        start_at: {type: string, format: date-time}
+        round_interval: {type: integer}
+        recurrence: {type: string, enum: [none, daily, weekly]}
+        max_entries: {type: integer}
+        entry_count: {type: integer}
+        status: {type: string, enum: [open, running, done, cancelled]}
+        reason: {type: string, nullable: true}
+        season: {type: integer}
+        series: {type: integer}
+        previous: {type: integer, nullable: true}
+        next: {type: integer, nullable: true}
+        rounds: {type: integer}
+        current_round: {type: integer}
+        next_round_due: {type: string, format: date-time, nullable: true}
+        created: {type: string, format: date-time}
+        started: {type: string, format: date-time, nullable: true}
+        finished: {type: string, format: date-time, nullable: true}
+        url: {type: string}
+        entries:
+          type: array
+          items: {$ref: '#/components/schemas/LeagueEntry'}
+        schedule:
+          type: array
+          items:
+            type: object
+            additionalProperties: false
+            required: [round, due, status, fixtures]
+            properties:
+              round: {type: integer}
+              due: {type: string, format: date-time}
+              status: {type: string, enum: [scheduled, playing, done]}
+              fixtures:
+                type: array
+                items:
+                  type: object
+                  additionalProperties: false
+                  required: [id, left, right, bout, status, result]
+                  properties:
+                    id: {type: integer}
+                    left: {$ref: '#/components/schemas/Side'}
+                    right: {$ref: '#/components/schemas/Side'}
+                    bout: {type: integer, nullable: true}
+                    status: {type: string, enum: [scheduled, queued, running, done, failed]}
+                    result:
                       type: object
+                      nullable: true
+                      additionalProperties: false
+                      required: [score, winner]
                       properties:
-                        id: {type: integer}
-                        left: {$ref: '#/components/schemas/Side'}
-                        right: {$ref: '#/components/schemas/Side'}
-                        bout: {type: integer, nullable: true}
-                        status: {type: string, enum: [scheduled, queued, running, done, failed]}
-                        result:
-                          type: object
-                          nullable: true
-                          properties:
-                            score: {type: integer, description: left's points minus right's}
-                            winner: {type: string, enum: [left, right, draw]}
-            standings:
-              type: array
-              items:
-                type: object
-                properties:
-                  rank: {type: integer}
-                  model: {$ref: '#/components/schemas/Side'}
-                  played: {type: integer}
-                  wins: {type: integer}
-                  draws: {type: integer}
-                  losses: {type: integer}
-                  points: {type: integer, description: 3 a win, 1 a draw}
-                  head_to_head: {type: integer}
-                  sonneborn_berger: {type: number}
-                  score_difference: {type: integer}
+                        score: {type: integer, description: "left's points minus right's"}
+                        winner: {type: string, enum: [left, right, draw]}
+        standings:
+          type: array
+          items:
+            type: object
+            additionalProperties: false
+            required: [rank, model, played, wins, draws, losses, points, head_to_head, sonneborn_berger, score_difference]
+            properties:
+              rank: {type: integer}
+              model: {$ref: '#/components/schemas/Side'}
+              played: {type: integer}
+              wins: {type: integer}
+              draws: {type: integer}
+              losses: {type: integer}
+              points: {type: integer, description: "3 a win, 1 a draw"}
+              head_to_head: {type: integer}
+              sonneborn_berger: {type: number}
+              score_difference: {type: integer}
+    # The JSON text messages of GET /api/bouts/{id}/live and GET /api/tv
+    # (docs/live.md, "Messages"); the binary ones are replay-format messages.
+    LiveMessage:
+      description: "A WebSocket text message (docs/live.md): one of the Live* objects, told apart by `type`"
+      oneOf:
+        - $ref: '#/components/schemas/LiveWaiting'
+        - $ref: '#/components/schemas/LiveBout'
+        - $ref: '#/components/schemas/LiveSkipped'
+        - $ref: '#/components/schemas/LiveResult'
+        - $ref: '#/components/schemas/LiveIdle'
+        - $ref: '#/components/schemas/LiveError'
+      discriminator:
+        propertyName: type
+        mapping:
+          waiting: '#/components/schemas/LiveWaiting'
+          bout: '#/components/schemas/LiveBout'
+          skipped: '#/components/schemas/LiveSkipped'
+          result: '#/components/schemas/LiveResult'
+          idle: '#/components/schemas/LiveIdle'
+          error: '#/components/schemas/LiveError'
+    LiveWaiting:
+      description: "The bout is queued; frames follow when it starts"
+      type: object
+      additionalProperties: false
+      required: [type, bout]
+      properties:
+        type: {type: string, enum: [waiting]}
+        bout: {$ref: '#/components/schemas/Bout'}
+    LiveBout:
+      description: "Just before a bout's header; `bout.result` is null while it is live"
+      type: object
+      additionalProperties: false
+      required: [type, mode, speed, viewers, bout]
+      properties:
+        type: {type: string, enum: [bout]}
+        mode: {type: string, enum: [live, replay]}
+        speed: {type: number, minimum: 0.25, maximum: 16}
+        viewers: {type: integer, minimum: 1}
+        channel: {type: string, enum: [tv], description: "only on the TV"}
+        bout: {$ref: '#/components/schemas/Bout'}
+    LiveSkipped:
+      description: "Frames dropped for this slow viewer; the next binary message is a keyframe"
+      type: object
+      additionalProperties: false
+      required: [type, from, to]
+      properties:
+        type: {type: string, enum: [skipped]}
+        from: {type: integer, minimum: 0, description: the first frame dropped}
+        to: {type: integer, minimum: 0, description: the last frame dropped}
+    LiveResult:
+      description: "After the trailer: the last message for a bout"
+      type: object
+      additionalProperties: false
+      required: [type, bout]
+      properties:
+        type: {type: string, enum: [result]}
+        bout: {$ref: '#/components/schemas/Bout'}
+    LiveIdle:
+      description: "TV only: nothing is being played"
+      type: object
+      additionalProperties: false
+      required: [type]
+      properties:
+        type: {type: string, enum: [idle]}
+    LiveError:
+      description: "Before the server closes for a reason of its own"
+      type: object
+      additionalProperties: false
+      required: [type, error]
+      properties:
+        type: {type: string, enum: [error]}
+        error:
+          type: object
+          additionalProperties: false
+          required: [code, message]
+          properties:
+            code: {type: string, pattern: '^[a-z][a-z0-9_]*$'}
+            message: {type: string, minLength: 1}
 paths:
   /healthz:
     get:
@@ -368,13 +571,28 @@ paths:
             application/json:
               schema:
                 type: object
+                additionalProperties: false
+                required: [status, version, queue, running, ruleset]
                 properties:
                   status: {type: string, enum: [ok, stopping]}
                   version: {type: string}
                   queue: {type: integer}
                   running: {type: integer}
                   ruleset: {type: string}
-        '503': {$ref: '#/components/responses/error'}
+        '503':
+          description: "Stopping: the same body as 200, with status `stopping`"
+          content:
+            application/json:
+              schema:
+                type: object
+                additionalProperties: false
+                required: [status, version, queue, running, ruleset]
+                properties:
+                  status: {type: string, enum: [stopping]}
+                  version: {type: string}
+                  queue: {type: integer}
+                  running: {type: integer}
+                  ruleset: {type: string}
         '500': {$ref: '#/components/responses/internal'}
   /metrics:
     get:
@@ -394,15 +612,19 @@ paths:
           application/json:
             schema:
               type: object
+              additionalProperties: false
               required: [name]
               properties:
                 name: {type: string, pattern: '^[A-Za-z0-9_.-]{1,32}$'}
       responses:
         '201':
-          description: Created
+          description: "Created: the account and its token (shown only here)"
           content:
             application/json:
-              schema: {$ref: '#/components/schemas/Account'}
+              schema:
+                allOf:
+                  - $ref: '#/components/schemas/Account'
+                  - required: [token]
         '400': {$ref: '#/components/responses/error'}
         '409': {$ref: '#/components/responses/error'}
         '429': {$ref: '#/components/responses/rate_limited'}
@@ -414,10 +636,15 @@ paths:
       security: [{bearer: []}]
       responses:
         '200':
-          description: The account, with its model count (or {"admin":true})
+          description: 'The account, with `admin: false` and its model count; or `{"admin":true}` for the admin token'
           content:
             application/json:
-              schema: {$ref: '#/components/schemas/Account'}
+              schema:
+                oneOf:
+                  - allOf:
+                      - $ref: '#/components/schemas/Account'
+                      - required: [admin, models]
+                  - $ref: '#/components/schemas/Admin'
         '401': {$ref: '#/components/responses/error'}
         '500': {$ref: '#/components/responses/internal'}
   /api/models:
@@ -427,7 +654,7 @@ paths:
       parameters:
         - name: name
           in: query
-          description: The model's name on the ladder; default the name in the file
+          description: "The model's name on the ladder; default the name in the file"
           schema: {type: string, maxLength: 64}
       requestBody:
         required: true
@@ -445,18 +672,18 @@ paths:
         '401': {$ref: '#/components/responses/error'}
         '403': {$ref: '#/components/responses/error'}
         '409':
-          description: The same creature (canonical hash) is already uploaded; `existing_id` names it
+          description: "The same creature (canonical hash) is already uploaded; `existing_id` names it"
           content:
             application/json:
               schema: {$ref: '#/components/schemas/Error'}
         '413': {$ref: '#/components/responses/error'}
         '422':
-          description: The file is not a valid model; `message` and `where` locate the problem
+          description: "The file is not a valid model; `message` and `where` locate the problem"
           content:
             application/json:
               schema: {$ref: '#/components/schemas/Error'}
         '429':
-          description: Over the account's upload quota, or the address's rate of costly requests
+          description: "Over the account's upload quota, or the address's rate of costly requests"
           headers:
             Retry-After: {schema: {type: integer}}
           content:
@@ -465,7 +692,7 @@ paths:
         '500': {$ref: '#/components/responses/internal'}
         '503': {$ref: '#/components/responses/busy'}
     get:
-      summary: All models, oldest first
+      summary: "All models, oldest first"
       parameters:
         - $ref: '#/components/parameters/offset'
         - $ref: '#/components/parameters/limit'
@@ -479,6 +706,8 @@ paths:
             application/json:
               schema:
                 type: object
+                additionalProperties: false
+                required: [models, total, offset, limit]
                 properties:
                   models:
                     type: array
@@ -503,7 +732,7 @@ paths:
         '500': {$ref: '#/components/responses/internal'}
   /api/models/{id}/xml:
     get:
-      summary: The uploaded file, byte for byte
+      summary: "The uploaded file, byte for byte"
       parameters: [{$ref: '#/components/parameters/id'}]
       responses:
         '200':
@@ -530,7 +759,7 @@ paths:
         '503': {$ref: '#/components/responses/busy'}
   /api/ladder:
     get:
-      summary: Active models by rating (then lower deviation, then id)
+      summary: "Active models by rating (then lower deviation, then id)"
       parameters:
         - $ref: '#/components/parameters/offset'
         - $ref: '#/components/parameters/limit'
@@ -541,6 +770,8 @@ paths:
             application/json:
               schema:
                 type: object
+                additionalProperties: false
+                required: [ladder, total, offset, limit, generation, progress]
                 properties:
                   ladder:
                     type: array
@@ -554,7 +785,7 @@ paths:
         '500': {$ref: '#/components/responses/internal'}
   /api/ladder/progress:
     get:
-      summary: The ladder's progress (pairings played, wanted, idle or busy)
+      summary: "The ladder's progress (pairings played, wanted, idle or busy)"
       responses:
         '200':
           description: Progress
@@ -563,7 +794,7 @@ paths:
               schema: {$ref: '#/components/schemas/LadderProgress'}
   /api/ladder/matrix:
     get:
-      summary: The head-to-head of the top N of the ladder, in ladder order
+      summary: "The head-to-head of the top N of the ladder, in ladder order"
       parameters:
         - name: top
           in: query
@@ -575,11 +806,15 @@ paths:
             application/json:
               schema:
                 type: object
+                additionalProperties: false
+                required: [models, cells]
                 properties:
                   models:
                     type: array
                     items:
                       type: object
+                      additionalProperties: false
+                      required: [id, name, rating, uncertainty]
                       properties:
                         id: {type: integer}
                         name: {type: string}
@@ -602,9 +837,13 @@ paths:
             application/json:
               schema:
                 type: object
+                additionalProperties: false
+                required: [model, facts, best_wins, worst_losses, history]
                 properties:
                   model:
                     type: object
+                    additionalProperties: false
+                    required: [id, name, rating, uncertainty, facts]
                     properties:
                       id: {type: integer}
                       name: {type: string}
@@ -627,6 +866,8 @@ paths:
                     description: "its rating right after each of its facts was fitted, oldest first"
                     items:
                       type: object
+                      additionalProperties: false
+                      required: [match, finished, rating, uncertainty]
                       properties:
                         match: {type: integer}
                         finished: {type: string, format: date-time}
@@ -643,6 +884,7 @@ paths:
           application/json:
             schema:
               type: object
+              additionalProperties: false
               required: [left, right]
               properties:
                 left: {type: integer}
@@ -651,6 +893,7 @@ paths:
                 seconds: {type: integer, minimum: 1, maximum: 600, default: 60}
                 directions:
                   type: object
+                  additionalProperties: false
                   properties:
                     left: {type: string, enum: [as-saved, inverted, mirrored, auto], default: auto}
                     right: {type: string, enum: [as-saved, inverted, mirrored, auto], default: auto}
@@ -664,9 +907,11 @@ paths:
             application/json:
               schema:
                 type: object
+                additionalProperties: false
+                required: [id, status, url]
                 properties:
                   id: {type: integer}
-                  status: {type: string}
+                  status: {type: string, enum: [queued]}
                   url: {type: string}
         '400': {$ref: '#/components/responses/error'}
         '401': {$ref: '#/components/responses/error'}
@@ -676,7 +921,7 @@ paths:
         '500': {$ref: '#/components/responses/internal'}
         '503': {$ref: '#/components/responses/busy'}
     get:
-      summary: Recent bouts, newest first
+      summary: "Recent bouts, newest first"
       parameters:
         - name: model
           in: query
@@ -689,6 +934,8 @@ paths:
             application/json:
               schema:
                 type: object
+                additionalProperties: false
+                required: [bouts]
                 properties:
                   bouts:
                     type: array
@@ -697,7 +944,7 @@ paths:
         '500': {$ref: '#/components/responses/internal'}
   /api/bouts/{id}:
     get:
-      summary: A bout and, once done, its result
+      summary: "A bout and, once done, its result"
       parameters: [{$ref: '#/components/parameters/id'}]
       responses:
         '200':
@@ -709,7 +956,7 @@ paths:
         '500': {$ref: '#/components/responses/internal'}
   /api/bouts/{id}/replay:
     get:
-      summary: The bout's replay (docs/replay-format.md), played again and checked against its hash
+      summary: "The bout's replay (docs/replay-format.md), played again and checked against its hash"
       description: >
         Computed on the replay threads, below the bout workers' priority; concurrent requests for
         one bout share one computation (docs/server.md, "Limits and budgets").
@@ -772,6 +1019,7 @@ paths:
           application/json:
             schema:
               type: object
+              additionalProperties: false
               required: [name, start_at]
               properties:
                 name: {type: string, minLength: 1, maxLength: 64}
@@ -797,7 +1045,7 @@ paths:
         '500': {$ref: '#/components/responses/internal'}
         '503': {$ref: '#/components/responses/busy'}
     get:
-      summary: League seasons, newest first
+      summary: "League seasons, newest first"
       parameters:
         - name: status
           in: query
@@ -811,6 +1059,8 @@ paths:
             application/json:
               schema:
                 type: object
+                additionalProperties: false
+                required: [leagues, total, offset, limit]
                 properties:
                   leagues:
                     type: array
@@ -822,7 +1072,7 @@ paths:
         '500': {$ref: '#/components/responses/internal'}
   /api/leagues/{id}:
     get:
-      summary: A season with its entries, schedule, fixtures and standings
+      summary: "A season with its entries, schedule, fixtures and standings"
       parameters: [{$ref: '#/components/parameters/id'}]
       responses:
         '200':
@@ -843,6 +1093,7 @@ paths:
           application/json:
             schema:
               type: object
+              additionalProperties: false
               required: [model_id]
               properties:
                 model_id: {type: integer}
@@ -851,7 +1102,10 @@ paths:
           description: Entered
           content:
             application/json:
-              schema: {$ref: '#/components/schemas/LeagueEntry'}
+              schema:
+                allOf:
+                  - $ref: '#/components/schemas/LeagueEntry'
+                  - required: [league]
         '400': {$ref: '#/components/responses/error'}
         '401': {$ref: '#/components/responses/error'}
         '403': {$ref: '#/components/responses/error'}
@@ -860,3 +1114,12 @@ paths:
         '429': {$ref: '#/components/responses/rate_limited'}
         '500': {$ref: '#/components/responses/internal'}
         '503': {$ref: '#/components/responses/busy'}
+  /api/openapi.yaml:
+    get:
+      summary: "This document, as the server was built with it"
+      responses:
+        '200':
+          description: OpenAPI 3.0 YAML
+          content:
+            application/yaml: {}
+        '500': {$ref: '#/components/responses/internal'}

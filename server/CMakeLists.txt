@@ -18,8 +18,20 @@ foreach(file IN LISTS SODA_MIGRATION_FILES)
 endforeach()
 configure_file(src/storage/migrations.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/migrations.cpp" @ONLY)
 
+# docs/openapi.yaml, compiled in and served at GET /api/openapi.yaml.
+add_custom_command(
+  OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cpp"
+  COMMAND "${CMAKE_COMMAND}" -DINPUT=${CMAKE_SOURCE_DIR}/docs/openapi.yaml
+          -DTEMPLATE=${CMAKE_CURRENT_SOURCE_DIR}/src/openapi_document.cpp.in
+          -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cpp
+          -P ${CMAKE_SOURCE_DIR}/cmake/embed_openapi.cmake
+  DEPENDS "${CMAKE_SOURCE_DIR}/docs/openapi.yaml" src/openapi_document.cpp.in
+          "${CMAKE_SOURCE_DIR}/cmake/embed_openapi.cmake"
+  COMMENT "Embedding docs/openapi.yaml")
+
 add_library(sodasumo_server_lib STATIC
   "${CMAKE_CURRENT_BINARY_DIR}/migrations.cpp"
+  "${CMAKE_CURRENT_BINARY_DIR}/openapi_document.cpp"
   src/app.cpp
   src/fd_limit.cpp
   src/config.cpp

@@ -1,5 +1,8 @@
 // docs/openapi.yaml describes exactly the routes the server has: every
-// (method, path) in the route table is documented, and nothing else is.
+// (method, path) in the route table is documented, and nothing else is; and
+// the server publishes that document at GET /api/openapi.yaml. Whether the
+// document is valid OpenAPI, and whether every answer the tests see matches
+// it, is web/test/openapi.test.mjs's and web/test/contract/'s to check.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -7,6 +10,7 @@
 #include <string>
 
 #include "http/api.hpp"
+#include "server_fixture.hpp"
 
 namespace {
 
@@ -45,6 +49,21 @@ TEST(OpenApi, DescribesExactlyTheServersRoutes) {
   const std::set<std::string> served(names.begin(), names.end());
   for (const auto& r : served) EXPECT_TRUE(documented.contains(r)) << r << " is not in docs/openapi.yaml";
   for (const auto& r : documented) EXPECT_TRUE(served.contains(r)) << r << " is documented but not served";
+}
+
+TEST(OpenApi, TheServerPublishesTheDocumentItWasBuiltWith) {
+  soda::test::temp_dir dir;
+  auto c = soda::test::test_config(dir.path() / "openapi.db");
+  c.ladder = false;
+  soda::test::running_server server(std::move(c));
+  const auto r = soda::test::http_get(server.port(), "/api/openapi.yaml");
+  EXPECT_EQ(r.status, 200u);
+  EXPECT_EQ(r.header("content-type"), "application/yaml");
+  EXPECT_EQ(r.body, soda::test::read_text(SODA_SOURCE_DIR "/docs/openapi.yaml"));
+  EXPECT_TRUE(r.body.starts_with("openapi: 3.0.3\n"));
+
+  soda::test::connection other(server.port());
+  EXPECT_EQ(other.request("POST", "/api/openapi.yaml", "{}").status, 405u);
 }
 
 }  // namespace

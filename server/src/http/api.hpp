@@ -97,6 +97,7 @@ class api {
   // api_ops.cpp
   void healthz(const request&, const route_match&, responder) const;
   void get_metrics(const request&, const route_match&, responder) const;
+  void get_openapi(const request&, const route_match&, responder) const;
   void static_file(const request&, const route_match&, responder) const;
 
   services s_;

@@ -1,9 +1,11 @@
-// Operations (health, metrics) and the web client's static files.
+// Operations (health, metrics, the API's own description) and the web
+// client's static files.
 #include <filesystem>
 
 #include <boost/beast/core/file.hpp>
 
 #include "http/api.hpp"
+#include "openapi_document.hpp"
 
 namespace soda::server::http {
 namespace {
@@ -41,6 +43,10 @@ void api::get_metrics(const request& req, const route_match&, responder respond)
   respond(text_reply(req, status::ok,
                      s_.stats.render({s_.store.queue_depth(), s_.pool.running()}),
                      "text/plain; version=0.0.4; charset=utf-8"));
+}
+
+void api::get_openapi(const request& req, const route_match&, responder respond) const {
+  respond(text_reply(req, status::ok, std::string(openapi_document()), "application/yaml"));
 }
 
 namespace {

@@ -50,6 +50,11 @@ components:
       content:
         application/json:
           schema: {$ref: '#/components/schemas/Error'}
+    target_not_utf8:
+      description: "The request target is not valid UTF-8 (`bad_request`, `where`: target), as on any route"
+      content:
+        application/json:
+          schema: {$ref: '#/components/schemas/Error'}
     busy:
       description: "The database stayed locked past its busy timeout (code `busy`); try again after Retry-After"
       headers:
@@ -593,6 +598,13 @@ paths:
                   queue: {type: integer}
                   running: {type: integer}
                   ruleset: {type: string}
+        '429':
+          $ref: '#/components/responses/rate_limited'
+        '431':
+          description: "Request headers larger than 8 KiB (`headers_too_large`), as on any route"
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Error'}
         '500': {$ref: '#/components/responses/internal'}
   /metrics:
     get:
@@ -728,6 +740,7 @@ paths:
           content:
             application/json:
               schema: {$ref: '#/components/schemas/ModelDetail'}
+        '400': {$ref: '#/components/responses/target_not_utf8'}
         '404': {$ref: '#/components/responses/error'}
         '500': {$ref: '#/components/responses/internal'}
   /api/models/{id}/xml:
@@ -952,6 +965,7 @@ paths:
           content:
             application/json:
               schema: {$ref: '#/components/schemas/Bout'}
+        '400': {$ref: '#/components/responses/target_not_utf8'}
         '404': {$ref: '#/components/responses/error'}
         '500': {$ref: '#/components/responses/internal'}
   /api/bouts/{id}/replay:
@@ -1080,6 +1094,7 @@ paths:
           content:
             application/json:
               schema: {$ref: '#/components/schemas/LeagueDetail'}
+        '400': {$ref: '#/components/responses/target_not_utf8'}
         '404': {$ref: '#/components/responses/error'}
         '500': {$ref: '#/components/responses/internal'}
   /api/leagues/{id}/entries:

@@ -34,6 +34,7 @@ set_tests_properties(cli.unknown_command PROPERTIES WILL_FAIL TRUE)
 # The server: its libraries, the real server on loopback, and the real binary.
 if(SODA_BUILD_SERVER)
   add_executable(server_tests
+    server/contract_recorder.cpp
     server/test_http.cpp
     server/test_websocket.cpp
     server/live_test.cpp
@@ -48,6 +49,7 @@ if(SODA_BUILD_SERVER)
     server/crash_test.cpp
     server/server_flags_test.cpp
     server/openapi_test.cpp
+    server/contract_coverage_test.cpp
     server/cli_e2e_test.cpp
     server/league_schedule_test.cpp
     server/league_test.cpp

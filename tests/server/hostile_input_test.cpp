@@ -325,7 +325,7 @@ TEST(StoredNames, NamesThatAreNotUtf8AreRepairedOnStart) {
     SQLite::Statement m(raw,
                         "INSERT INTO models(id, owner_id, name, xml, canonical_hash, masses, springs, "
                         "muscles, rating, deviation, volatility) "
-                        "VALUES (1, 1, CAST(X'636166E9' AS TEXT), ?, 'hash', 1, 1, 1, 1500, 350, 0.06)");  // "caf\xe9"
+                        "VALUES (1, 1, CAST(X'636166E9' AS TEXT), ?, '0123456789abcdef0123456789abcdef', 1, 1, 1, 1500, 350, 0.06)");  // "caf\xe9"
     m.bind(1, xml);
     m.exec();
     SQLite::Statement l(raw,

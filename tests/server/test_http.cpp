@@ -1,5 +1,7 @@
 #include "test_http.hpp"
 
+#include "contract_recorder.hpp"
+
 #include <algorithm>
 #include <cctype>
 
@@ -51,6 +53,11 @@ http_result connection::request(const std::string& method, const std::string& ta
     out.headers[name] = std::string(f.value());
   }
   out.body = res.body();
+  std::string request_type;
+  for (const auto& [k, v] : headers) {
+    if (beast::iequals(k, "content-type")) request_type = v;
+  }
+  contract::record_http(method, target, request_type, body, out);
   return out;
 }
 

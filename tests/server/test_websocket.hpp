@@ -39,6 +39,7 @@ class ws_viewer {
   boost::asio::io_context ioc_;
   boost::beast::websocket::stream<boost::beast::tcp_stream> ws_;
   boost::beast::flat_buffer buffer_;
+  std::string target_;
   bool timed_out_ = false;
 };
 

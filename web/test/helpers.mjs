@@ -7,6 +7,7 @@ import { tmpdir } from "node:os";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
 import { setTimeout as sleep } from "node:timers/promises";
+import { recordHttp, recordContext } from "./contract/record.mjs";
 
 export const WEB_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "..");
 export const REPO = path.resolve(WEB_ROOT, "..");
@@ -101,7 +102,7 @@ function helpText(bin) {
   });
 }
 
-/** A small API client for node. */
+/** A small API client for node. Its exchanges are recorded for the contract tests (contract/). */
 export function client(url, token = null) {
   const call = async (method, p, body, { raw = false, type } = {}) => {
     const headers = {};
@@ -114,6 +115,8 @@ export function client(url, token = null) {
     const res = await fetch(url + p, { method, headers, body: payload });
     if (raw) return res;
     const text = await res.text();
+    recordHttp({ method, target: p, requestType: headers["Content-Type"] || "", request: payload ?? "",
+      status: res.status, responseType: res.headers.get("content-type") || "", response: text, test: testName() });
     let json = null;
     try { json = JSON.parse(text); } catch { /* not JSON */ }
     return { status: res.status, json, text };
@@ -149,10 +152,21 @@ export async function waitFor(fn, { timeout = 30000, interval = 200, what = "con
   throw new Error(`timed out waiting for ${what}${last instanceof Error ? `: ${last.message}` : ""}`);
 }
 
+/** Chromium; what each of its contexts exchanges with the server is recorded for the contract tests. */
 export async function launchBrowser() {
   const { chromium } = await import("playwright-core");
-  return chromium.launch({ executablePath: CHROMIUM, args: ["--no-sandbox", "--disable-dev-shm-usage"] });
+  const browser = await chromium.launch({ executablePath: CHROMIUM, args: ["--no-sandbox", "--disable-dev-shm-usage"] });
+  const newContext = browser.newContext.bind(browser);
+  browser.newContext = async (...args) => {
+    const context = await newContext(...args);
+    recordContext(context, `${testName()} (Chromium)`);
+    return context;
+  };
+  return browser;
 }
+
+// The test file that made a request, for the contract tests' messages.
+const testName = () => path.basename(process.argv[1] || "web");
 
 export async function screenshot(page, name) {
   mkdirSync(SCREENSHOTS, { recursive: true });

@@ -3,8 +3,13 @@
 #
 #   bash web/test/run.sh path/to/sodasumo-server
 #
+# With SODASUMO_CONTRACT_DIR set (scripts/test.sh sets it), the tests record every exchange with
+# the server there, and test/contract/ then checks them, and those the ctest suites recorded, against
+# docs/openapi.yaml.
+#
 # Needs: node >= 20 and npm (apt: nodejs npm; Debian 12 ships 18, so use a newer node there), Chromium at /usr/bin/chromium (apt: chromium; no
-# browser is downloaded), the npm package playwright-core (npm ci, from web/package-lock.json).
+# browser is downloaded), the npm packages of web/package-lock.json (playwright-core, the OpenAPI validators, ajv), installed by
+# npm ci whenever the lock file differs from the one node_modules was installed from.
 # Screenshots go to build/web-screenshots/ (or $WEB_SCREENSHOTS).
 set -euo pipefail
 
@@ -29,11 +34,14 @@ chromium=${CHROMIUM:-/usr/bin/chromium}
 if [[ ! -x "$chromium" ]]; then apt_install chromium; fi
 
 cd "$web"
-want=$(node -p 'require("./package-lock.json").packages["node_modules/playwright-core"].version')
-have=$(node -p 'try { require("./node_modules/playwright-core/package.json").version } catch { "" }')
-if [[ "$want" != "$have" ]]; then
+# node_modules keeps a copy of the lock it was installed from: any change to the lock reinstalls.
+if ! cmp -s package-lock.json node_modules/.installed-package-lock.json; then
   npm ci --no-audit --no-fund --loglevel=error
+  cp package-lock.json node_modules/.installed-package-lock.json
 fi
 
 export SODASUMO_SERVER_BIN="$bin" CHROMIUM="$chromium"
-exec node --test --test-concurrency=1 test/*.test.mjs
+node --test --test-concurrency=1 test/*.test.mjs
+if [[ -n "${SODASUMO_CONTRACT_DIR:-}" ]]; then
+  node --test test/contract/*.test.mjs
+fi

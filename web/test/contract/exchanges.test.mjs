@@ -2,7 +2,7 @@
 // $SODASUMO_CONTRACT_DIR, see record.mjs) matches docs/openapi.yaml, and every route, status and
 // live message type the document lists is exercised by some test, or is in ./unexercised.txt
 // with the reason why not. scripts/test.sh records the ctest suites and the web tests, then runs
-// this; it skips itself when nothing was recorded.
+// this; it skips itself without SODASUMO_CONTRACT_DIR, and fails when that folder holds nothing.
 
 import { test } from "node:test";
 import assert from "node:assert/strict";
@@ -42,7 +42,9 @@ const matches = (e, [method, p, status]) => (e.method === "*" || e.method === me
 
 const recorded = DIR && existsSync(DIR) ? readExchanges(DIR) : [];
 
-test("every recorded exchange matches docs/openapi.yaml", { skip: recorded.length === 0 && "nothing recorded (set SODASUMO_CONTRACT_DIR and run the tests)" }, async () => {
+test("every recorded exchange matches docs/openapi.yaml", { skip: !DIR && "SODASUMO_CONTRACT_DIR is not set: nothing was recorded" }, async () => {
+  // Set but empty: the recording broke, and a pass would prove nothing.
+  assert.ok(recorded.length > 0, `nothing recorded in ${DIR}`);
   const contract = await loadContract(DOC);
   const covered = new Map();
   const failures = [];

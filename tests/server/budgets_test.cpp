@@ -346,6 +346,12 @@ TEST(Budgets, ABoutThatKeepsCrashingTheServerIsFailedAfterItsAttempts) {
   EXPECT_EQ(bout["status"], "failed");
   EXPECT_EQ(bout["error"], "crashed the server 2 times");
   EXPECT_NE(server.log().find("crashed the server 2 times"), std::string::npos) << server.log();
+  // Its viewers are told so (an `error` message) instead of waiting for ever.
+  ws_viewer viewer(server.port(), "/api/bouts/" + std::to_string(id) + "/live");
+  const auto told = viewer.read();
+  ASSERT_TRUE(told.has_value());
+  EXPECT_EQ(told->type(), "error");
+  EXPECT_EQ(told->json()["error"]["code"], "bout_failed") << told->data;
   EXPECT_EQ(http_get(server.port(), "/healthz").status, 200u);
 }
 

@@ -1,6 +1,6 @@
 // The answers docs/openapi.yaml documents that no behavioural test happened
 // to provoke: refusals of the admin token, of strangers and of retired
-// models, the per-address rate limit on every costly route, the viewer
+// models, the per-address rate and connection limits, the viewer
 // limit on both WebSocket routes, and writes while another process holds the
 // database's write lock. Each asserts its status and code here; the
 // contract tests (web/test/contract/) check the bodies against the document
@@ -47,13 +47,14 @@ struct ContractCoverage : ::testing::Test {
   unsigned short port = 0;
   const std::string admin = "sst_" + std::string(64, 'c');
 
-  void start(int costly_per_minute = 120, int max_viewers = 10000) {
+  void start(int costly_per_minute = 120, int max_viewers = 10000, int max_connections = 64) {
     auto c = test_config(dir.path() / "coverage.db");
     c.ladder = false;
     c.ladder_settings.placement_matches = 0;
     c.admin_token = admin;
     c.costly_per_minute = costly_per_minute;
     c.max_viewers = max_viewers;
+    c.max_connections_per_address = max_connections;
     server = std::make_unique<running_server>(std::move(c));
     port = server->port();
   }
@@ -97,6 +98,12 @@ TEST_F(ContractCoverage, EveryCostlyRouteIsUnderTheAddressLimit) {
               429, "rate_limited");
   expect_code(http_post(port, "/api/leagues/1/entries", R"({"model_id":1})", bearer(token)), 429,
               "rate_limited");
+}
+
+TEST_F(ContractCoverage, AnyRouteAnswersBeyondTheConnectionCap) {
+  start(/*costly_per_minute=*/120, /*max_viewers=*/10000, /*max_connections=*/2);
+  connection first(port), second(port);  // both held open, neither has asked anything
+  expect_code(http_get(port, "/healthz"), 429, "too_many_connections");
 }
 
 TEST_F(ContractCoverage, BothWebSocketRoutesRefuseAViewerOverTheLimit) {

@@ -57,6 +57,12 @@ add_library(sodasumo_server_lib STATIC
   src/http/api_bouts.cpp
   src/http/api_leagues.cpp
   src/http/api_ops.cpp
+  src/http/api_import.cpp
+  src/import/address_policy.cpp
+  src/import/content_check.cpp
+  src/import/import_refusal.cpp
+  src/import/import_service.cpp
+  src/import/import_url.cpp
   src/http/api_live.cpp
   src/http/websocket_session.cpp
   src/live/frame_tape.cpp
@@ -73,7 +79,7 @@ add_library(sodasumo_server_lib STATIC
 target_include_directories(sodasumo_server_lib PUBLIC src)
 target_link_libraries(sodasumo_server_lib
   PUBLIC soda_common Boost::headers Boost::url SQLiteCpp nlohmann_json::nlohmann_json
-         spdlog::spdlog CLI11::CLI11 Threads::Threads OpenSSL::Crypto
+         spdlog::spdlog CLI11::CLI11 Threads::Threads OpenSSL::SSL OpenSSL::Crypto
   PRIVATE soda_warnings)
 target_compile_definitions(sodasumo_server_lib PUBLIC BOOST_ASIO_NO_DEPRECATED)
 # Beast, Asio and nlohmann::json dominate the compile time of every server file.

@@ -95,8 +95,9 @@ app::app(config c)
       replay_queue_({config_.replay_workers, config_.replay_queue, 10}),
       replays_(store_, models_, replay_queue_, replay_cache_),
       ioc_(config_.resolved_io_threads()),
+      imports_(config_.imports),
       live_(ioc_, store_, replays_, metrics_, {config_.max_live_bouts, config_.max_viewers}),
-      api_({config_, store_, ladder_, pool_, replays_, metrics_, live_, ladder_service_}),
+      api_({config_, store_, ladder_, pool_, replays_, metrics_, live_, ladder_service_, imports_}),
       edge_(edge_settings_for(config_, files_)),
       signals_(ioc_),
       stop_timer_(ioc_) {
@@ -137,6 +138,7 @@ app::app(config c)
 app::~app() {
   stop();
   if (stopper_.joinable()) stopper_.join();
+  imports_.join();  // its handlers use the api and the store
   leagues_.stop();
   replay_queue_.stop();
   pool_.stop();
@@ -238,6 +240,8 @@ void app::stop() {
       live_.stop();
       // Queued replays are answered 503 now rather than computed first.
       replay_queue_.stop();
+      // So are imports being fetched.
+      imports_.stop();
       pool_.stop();
       // The answers the stop gave (503 to queued replays) are posted to
       // their sessions; on a busy machine they may need longer than the

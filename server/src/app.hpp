@@ -27,6 +27,7 @@
 #include "http/api.hpp"
 #include "http/edge_limits.hpp"
 #include "http/listener.hpp"
+#include "import/import_service.hpp"
 #include "ladder/ladder_cache.hpp"
 #include "ladder/ladder_service.hpp"
 #include "leagues/league_scheduler.hpp"
@@ -70,6 +71,7 @@ class app {
   bouts::replay_queue replay_queue_;
   bouts::replay_service replays_;
   boost::asio::io_context ioc_;
+  import::import_service imports_;
   live::live_service live_;
   http::api api_;
   http::edge_limits edge_;

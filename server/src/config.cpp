@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iostream>
 #include <thread>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <boost/asio/ip/address.hpp>
@@ -14,6 +15,21 @@
 
 namespace soda::server {
 namespace {
+
+// "a.example, B.example." -> {"a.example", "b.example"}
+std::vector<std::string> host_list(const std::string& text) {
+  std::vector<std::string> out;
+  std::size_t at = 0;
+  while (at <= text.size()) {
+    const auto comma = std::min(text.find(',', at), text.size());
+    auto item = text.substr(at, comma - at);
+    item.erase(0, item.find_first_not_of(" \t"));
+    item.erase(item.find_last_not_of(" \t") + 1);
+    if (!item.empty()) out.push_back(import::normalise_host(item));
+    at = comma + 1;
+  }
+  return out;
+}
 
 int cores() { return std::max(1, static_cast<int>(std::thread::hardware_concurrency())); }
 
@@ -165,6 +181,30 @@ std::optional<config> parse_config(int argc, const char* const* argv, int& exit_
   app.add_option("--trusted-proxy", c.trusted_proxy,
                  "Address of a proxy whose X-Forwarded-For names the client")
       ->envname("SODASUMO_TRUSTED_PROXY");
+  std::string import_hosts;
+  std::string import_private_hosts;
+  int import_timeout = 10;
+  app.add_option("--import-hosts", import_hosts,
+                 "Comma-separated hosts POST /api/models/import may fetch from (empty: import is off)")
+      ->envname("SODASUMO_IMPORT_HOSTS");
+  app.add_option("--import-private-hosts", import_private_hosts,
+                 "Comma-separated hosts of --import-hosts that may resolve to loopback or private addresses")
+      ->envname("SODASUMO_IMPORT_PRIVATE_HOSTS");
+  app.add_option("--import-url-template", c.imports.url_template,
+                 "URL for {\"ref\": \"user/model\"} imports, with {user} and {model}")
+      ->envname("SODASUMO_IMPORT_URL_TEMPLATE");
+  app.add_option("--import-concurrency", c.imports.max_concurrent, "Imports fetched at once; beyond: 503")
+      ->envname("SODASUMO_IMPORT_CONCURRENCY")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  app.add_option("--import-timeout", import_timeout, "Seconds an import may take, redirects included")
+      ->envname("SODASUMO_IMPORT_TIMEOUT")
+      ->check(CLI::Range(1, 60))
+      ->capture_default_str();
+  app.add_option("--import-ca-file", c.imports.ca_file,
+                 "PEM file of CA certificates trusted for imports besides the system's")
+      ->envname("SODASUMO_IMPORT_CA_FILE")
+      ->check(CLI::ExistingFile);
   std::string kernels = "widest";
   app.add_option("--vector-kernels", kernels,
                  "widest: AVX-512F where the CPU has it; baseline: SSE2 only (same results)")
@@ -211,6 +251,25 @@ std::optional<config> parse_config(int argc, const char* const* argv, int& exit_
       return std::nullopt;
     }
   }
+  c.imports.hosts.allowed = host_list(import_hosts);
+  c.imports.hosts.private_allowed = host_list(import_private_hosts);
+  for (const auto& host : c.imports.hosts.private_allowed) {
+    if (!c.imports.hosts.allows(host)) {
+      std::cerr << "sodasumo-server: --import-private-hosts lists " << host
+                << ", which is not on --import-hosts; list it on both.\n";
+      exit_code = 2;
+      return std::nullopt;
+    }
+  }
+  if (!c.imports.url_template.empty()) {
+    if (const auto problem = import::check_url_template(c.imports.url_template); !problem.empty()) {
+      std::cerr << "sodasumo-server: --import-url-template " << c.imports.url_template
+                << " is not usable: " << problem << ".\n";
+      exit_code = 2;
+      return std::nullopt;
+    }
+  }
+  c.imports.timeout = std::chrono::seconds(import_timeout);
   c.replay_cache_bytes = static_cast<std::size_t>(replay_cache_mb) << 20;
   c.synchronous_full = synchronous == "full";
   c.vector_kernels = *parse_vector_kernels(kernels);

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "import/import_settings.hpp"
 #include "soda/vector_kernels.hpp"
 #include "storage/store.hpp"
 
@@ -53,6 +54,9 @@ struct config {
   int costly_per_minute = 120;      // uploads, challenges, replays, leagues, WebSocket upgrades
   int rate_table_size = 16384;      // addresses each limiter remembers (least recent evicted)
   std::string trusted_proxy;        // an address whose X-Forwarded-For is believed; empty = none
+
+  // POST /api/models/import (import/import_service.hpp): off until hosts are listed.
+  import::import_settings imports;
 
   int resolved_workers() const;
   int resolved_io_threads() const;

@@ -43,6 +43,7 @@ constexpr route_spec route_table[] = {
     {verb::get, "/api/ladder/progress"},
     {verb::get, "/api/ladder/matrix"},
     {verb::get, "/api/models/{id}/facts"},
+    {verb::post, "/api/models/import", costly},
 };
 
 }  // namespace
@@ -71,6 +72,7 @@ void api::add_routes() {
       &self::get_bout,     &self::get_replay,  &self::live_bout,      &self::tv,
       &self::create_league, &self::list_leagues, &self::get_league, &self::enter_league,
       &self::get_ladder_progress, &self::get_ladder_matrix, &self::get_model_facts,
+      &self::import_model,
   };
   static_assert(std::size(handlers) == std::size(route_table));
   for (std::size_t i = 0; i < std::size(route_table); ++i) {

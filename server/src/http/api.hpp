@@ -21,6 +21,10 @@
 #include "metrics.hpp"
 #include "storage/store.hpp"
 
+namespace soda::server::import {
+class import_service;
+}  // namespace soda::server::import
+
 namespace soda::server::http {
 
 struct services {
@@ -32,6 +36,7 @@ struct services {
   server::metrics& stats;
   live::live_service& live;
   ladder::ladder_service& ladder_facts;
+  import::import_service& imports;
 };
 
 // Who made a request: an account, the admin, or both unknown (no token).
@@ -81,6 +86,15 @@ class api {
   void get_ladder_progress(const request&, const route_match&, responder) const;
   void get_ladder_matrix(const request&, const route_match&, responder) const;
   void get_model_facts(const request&, const route_match&, responder) const;
+  // The one way XML becomes a stored model, for an upload and an import
+  // alike: the loader's checks (422 located), the name, the quota (429) and
+  // duplicates (409), then 201 with the model. `name` is the client's, else
+  // the model's own, else `fallback_name`. Answers through `respond`.
+  void accept_model(const request& req, const storage::account& owner, std::string_view xml,
+                    std::optional<std::string> name, const std::string& fallback_name,
+                    const responder& respond) const;
+  // api_import.cpp
+  void import_model(const request&, const route_match&, responder) const;
   // api_bouts.cpp
   void create_bout(const request&, const route_match&, responder) const;
   void get_bout(const request&, const route_match&, responder) const;

@@ -28,31 +28,36 @@ void api::upload_model(const request& req, const route_match& m, responder respo
   }
   const auto query = parse_query(m.query);
   if (!query) return respond(bad_parameter_reply(req, query.error()));
-  if (req.body().empty()) {
+  std::optional<std::string> name;
+  if (auto it = query->find("name"); it != query->end()) name = it->second;
+  accept_model(req, *who->account, req.body(), std::move(name), "unnamed", respond);
+}
+
+void api::accept_model(const request& req, const storage::account& owner, std::string_view xml,
+                       std::optional<std::string> name, const std::string& fallback_name,
+                       const responder& respond) const {
+  if (xml.empty()) {
     return respond(error_reply(req, status::unprocessable_entity, "invalid_model",
                                "the body is empty; send the model's XML as the body",
                                {{"where", "body"}}));
   }
-  auto loaded = load_model(req.body());
+  auto loaded = load_model(xml);
   if (!loaded) {
     const auto& e = loaded.error();
     return respond(error_reply(req, status::unprocessable_entity, "invalid_model", e.to_string(),
                                {{"where", e.where}}));
   }
   storage::new_model nm;
-  nm.owner_id = who->account->id;
-  if (auto it = query->find("name"); it != query->end()) {
-    nm.name = it->second;
-  } else {
-    nm.name = loaded->name;
-  }
+  nm.owner_id = owner.id;
+  nm.name = name ? std::move(*name) : loaded->name;
+  if (nm.name.empty()) nm.name = fallback_name;
   if (nm.name.empty()) nm.name = "unnamed";
   if (!valid_model_name(nm.name)) {
     return respond(error_reply(req, status::bad_request, "bad_parameter",
                                "a model name is 1 to 64 printable characters",
                                {{"where", "name"}}));
   }
-  nm.xml = req.body();
+  nm.xml = std::string(xml);
   nm.hash = canonical_hash(*loaded);
   nm.masses = static_cast<int>(loaded->masses.size());
   nm.springs = static_cast<int>(loaded->springs.size());

@@ -10,6 +10,7 @@ add_library(sodasumo_cli_lib STATIC
   src/http_client.cpp
   src/credentials.cpp
   src/client_commands.cpp
+  src/import_command.cpp
   src/ladder_format.cpp
   src/league_commands.cpp
   src/watch_command.cpp

@@ -26,6 +26,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   add_model_commands(app, ctx);
   add_replay_command(app, ctx);
   add_client_commands(app, ctx);
+  add_import_command(app, ctx);
   add_league_commands(app, ctx);
   add_watch_commands(app, ctx);
   try {

@@ -23,6 +23,8 @@ void add_replay_command(CLI::App& app, context& ctx);
 // register, upload, models, ladder, challenge, retire (bout ID and replay ID
 // -o FILE are the remote forms of the commands above).
 void add_client_commands(CLI::App& app, context& ctx);
+// import URL|user/model (import_command.cpp).
+void add_import_command(CLI::App& app, context& ctx);
 // league create, enter, show (league_commands.cpp).
 void add_league_commands(CLI::App& app, context& ctx);
 // watch BOUT, tv (watch_command.cpp).

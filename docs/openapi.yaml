@@ -489,6 +489,98 @@ paths:
         '400': {$ref: '#/components/responses/error'}
         '404': {$ref: '#/components/responses/error'}
         '500': {$ref: '#/components/responses/internal'}
+  /api/models/import:
+    post:
+      summary: "Import a model by URL: the server fetches the file, then checks and stores it as an upload"
+      description: |
+        Off unless the operator lists hosts with --import-hosts (docs/server.md, "Import by URL").
+        The server fetches the URL (http or https, at most 3 redirects, 1 MiB, --import-timeout
+        seconds for all of it) from allowed hosts whose every address is public, then applies the
+        checks of POST /api/models. Each refusal has its own `code`; the tables in docs/server.md
+        list them. Counts as a costly request and as an upload for the quota.
+      security: [{bearer: []}]
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              type: object
+              description: "Exactly one of `url` and `ref`."
+              properties:
+                url:
+                  type: string
+                  maxLength: 2048
+                  description: "An absolute http:// or https:// URL, without user:password@"
+                  example: "https://example.org/models/walker.xml"
+                ref:
+                  type: string
+                  pattern: '^[A-Za-z0-9._-]{1,64}/[A-Za-z0-9._-]{1,64}$'
+                  description: "user/model, expanded by the server's --import-url-template"
+                  example: "alice/walker"
+                name:
+                  type: string
+                  minLength: 1
+                  maxLength: 64
+                  description: "The model's name on the ladder; default the name in the file, else the URL's file name"
+      responses:
+        '201':
+          description: "Imported; as the answer to POST /api/models"
+          headers:
+            Location: {schema: {type: string}}
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Model'}
+        '400':
+          description: "bad_parameter (the body), import_bad_url or import_bad_ref"
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Error'}
+        '401': {$ref: '#/components/responses/error'}
+        '403':
+          description: "forbidden (the admin token), import_disabled, import_host_not_allowed (`where` is url or redirect N) or import_address_forbidden"
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Error'}
+        '409':
+          description: "duplicate_model: the same creature is already uploaded; `existing_id` names it"
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Error'}
+        '413':
+          description: "import_too_large: the file is larger than 1 MiB"
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Error'}
+        '415':
+          description: "import_not_xml: an HTML page, or a type or content that is not XML"
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Error'}
+        '422':
+          description: "invalid_model (`message` and `where` locate the problem, as for an upload) or import_too_many_redirects"
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Error'}
+        '424':
+          description: "The remote host failed: import_unreachable, import_tls_failed, import_upstream_status or import_timeout"
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Error'}
+        '429':
+          description: "Over the account's upload quota, or the address's rate of costly requests"
+          headers:
+            Retry-After: {schema: {type: integer}}
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Error'}
+        '500': {$ref: '#/components/responses/internal'}
+        '503':
+          description: "import_busy (--import-concurrency imports under way), stopping, or busy (the database)"
+          headers:
+            Retry-After: {schema: {type: integer}}
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Error'}
   /api/models/{id}:
     get:
       summary: A model with its recent bouts and rating history

@@ -58,7 +58,9 @@ tl::expected<fetch_target, refusal> from_url(const urls::url_view& u, const std:
     return tl::unexpected(bad_url("the URL " + quote_input(text) + " has a host that is not a plain name", where));
   }
   t.port = u.has_port() && !u.port().empty() ? std::string(u.port()) : (t.tls ? "443" : "80");
-  if (u.has_port() && (u.port_number() == 0 || u.port().size() > 5)) {
+  // port_number() wraps 99999 into 16 bits: read the digits themselves.
+  const bool digits = std::all_of(t.port.begin(), t.port.end(), [](char c) { return c >= '0' && c <= '9'; });
+  if (!digits || t.port.size() > 5 || std::stoul(t.port) < 1 || std::stoul(t.port) > 65535) {
     return tl::unexpected(bad_url("the URL " + quote_input(text) + " has a port outside 1-65535", where));
   }
   const bool default_port = t.port == (t.tls ? "443" : "80");

@@ -206,11 +206,13 @@ struct ImportTest : ::testing::Test {
   }
 };
 
+// Never throws, so the checks after it (the connection counts) always run.
 void expect_refusal(const http_result& r, unsigned status, const std::string& code, const std::string& words) {
   EXPECT_EQ(r.status, status) << r.body;
-  ASSERT_NO_THROW(r.json()) << r.body;
-  EXPECT_EQ(r.json()["error"]["code"], code) << r.body;
-  EXPECT_NE(r.json()["error"]["message"].get<std::string>().find(words), std::string::npos) << r.body;
+  const auto j = nlohmann::json::parse(r.body, nullptr, false);
+  const auto error = j.is_object() && j.contains("error") && j["error"].is_object() ? j["error"] : nlohmann::json::object();
+  EXPECT_EQ(error.value("code", ""), code) << r.body;
+  EXPECT_NE(error.value("message", "").find(words), std::string::npos) << r.body;
 }
 
 TEST_F(ImportTest, AGoodModelIsStoredAsAnUploadWouldBe) {

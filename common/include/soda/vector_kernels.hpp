@@ -13,13 +13,13 @@
 namespace soda {
 
 enum class vector_kernels {
-  widest,    // AVX-512F where the CPU has it (the default)
+  widest,    // AVX-512F, else AVX2, where the CPU has it (the default)
   baseline,  // what every x86-64 has (SSE2); scalar code on other targets
 };
 
 void use_vector_kernels(vector_kernels k);
 
-// The instruction set the engine's kernels use now: "avx512f", "sse2" or "scalar".
+// The instruction set the engine's kernels use now: "avx512f", "avx2", "sse2" or "scalar".
 std::string_view vector_kernels_in_use();
 
 // "widest" or "baseline"; nothing for any other word.

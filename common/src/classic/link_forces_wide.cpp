@@ -1,6 +1,7 @@
-// The AVX-512F kernel of link_forces (see link_forces_wide.hpp). Only this
-// function is compiled for AVX-512F (a target attribute), so the rest of the
-// library still runs on any x86-64; callers check wide::available() first.
+// The AVX-512F and AVX2 kernels of link_forces (see link_forces_wide.hpp).
+// Only these functions are compiled for AVX-512F or AVX2 (target attributes),
+// so the rest of the library still runs on any x86-64; callers check
+// wide::available() or wide::avx2_available() first.
 // Lane by lane it is link_forces.cpp's SSE2 loop: a link that exerts nothing
 // adds +0.0 (a zero mask), the sign of the force is set by flipping a bit, as
 // the scalar code's negation does, and != is the unordered compare (true for
@@ -92,10 +93,58 @@ __attribute__((target("avx512f"))) std::size_t add_links(double k, std::size_t n
   return i;
 }
 
+// Four links per step, lane by lane the operations of add_links, but each
+// link's pull is stored as (fx, fy, -fx, -fy) at pull[4 i] instead of being
+// summed, and `unordered` records whether any fx or fy is NaN:
+// differences of links 0 and 2 in one vector and of 1 and 3 in another, one
+// per 128-bit lane, so one unpack gives dx and dy in link order. Only "avx2"
+// is enabled (no FMA), and contraction is off.
+__attribute__((target("avx2"))) std::size_t pulls_avx2(double k, std::size_t n, const std::uint32_t* a,
+                                                       const std::uint32_t* b, const double* rest,
+                                                       const double* xy, double* pull, bool& unordered) {
+  __m256d nan = _mm256_setzero_pd();
+  const __m256d k4 = _mm256_set1_pd(k), zero = _mm256_setzero_pd(), sign = _mm256_set1_pd(-0.0);
+  const auto diff2 = [xy](std::uint32_t a0, std::uint32_t b0) {
+    return _mm_sub_pd(_mm_loadu_pd(xy + 2 * std::size_t{b0}), _mm_loadu_pd(xy + 2 * std::size_t{a0}));
+  };
+  std::size_t i = 0;
+  for (; i + 4 <= n; i += 4) {
+    const __m256d even = _mm256_insertf128_pd(_mm256_castpd128_pd256(diff2(a[i], b[i])), diff2(a[i + 2], b[i + 2]), 1);
+    const __m256d odd =
+        _mm256_insertf128_pd(_mm256_castpd128_pd256(diff2(a[i + 1], b[i + 1])), diff2(a[i + 3], b[i + 3]), 1);
+    const __m256d dx = _mm256_unpacklo_pd(even, odd), dy = _mm256_unpackhi_pd(even, odd);
+    const __m256d length = _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)));
+    const __m256d extension = _mm256_sub_pd(length, _mm256_loadu_pd(rest + i));
+    const __m256d magnitude = _mm256_andnot_pd(sign, _mm256_mul_pd(k4, extension));
+    const __m256d force =
+        _mm256_xor_pd(magnitude, _mm256_and_pd(_mm256_cmp_pd(extension, zero, _CMP_LT_OQ), sign));
+    const __m256d per_length = _mm256_div_pd(force, length);
+    const __m256d pulls = _mm256_and_pd(_mm256_cmp_pd(extension, zero, _CMP_NEQ_UQ),
+                                        _mm256_cmp_pd(length, zero, _CMP_NEQ_UQ));
+    const __m256d fx = _mm256_and_pd(pulls, _mm256_mul_pd(dx, per_length));
+    const __m256d fy = _mm256_and_pd(pulls, _mm256_mul_pd(dy, per_length));
+    nan = _mm256_or_pd(nan, _mm256_or_pd(_mm256_cmp_pd(fx, fx, _CMP_UNORD_Q), _mm256_cmp_pd(fy, fy, _CMP_UNORD_Q)));
+    // (fx, fy) of links 0 and 2, and of 1 and 3, each next to its negation.
+    const __m256d f_even = _mm256_unpacklo_pd(fx, fy), f_odd = _mm256_unpackhi_pd(fx, fy);
+    const __m256d n_even = _mm256_xor_pd(f_even, sign), n_odd = _mm256_xor_pd(f_odd, sign);
+    _mm256_storeu_pd(pull + 4 * i, _mm256_permute2f128_pd(f_even, n_even, 0x20));
+    _mm256_storeu_pd(pull + 4 * i + 4, _mm256_permute2f128_pd(f_odd, n_odd, 0x20));
+    _mm256_storeu_pd(pull + 4 * i + 8, _mm256_permute2f128_pd(f_even, n_even, 0x31));
+    _mm256_storeu_pd(pull + 4 * i + 12, _mm256_permute2f128_pd(f_odd, n_odd, 0x31));
+  }
+  unordered |= _mm256_movemask_pd(nan) != 0;
+  return i;
+}
+
 #else
 
 std::size_t add_links(double, std::size_t, const std::uint32_t*, const std::uint32_t*, const double*, const double*,
                       double*) {
+  return 0;
+}
+
+std::size_t pulls_avx2(double, std::size_t, const std::uint32_t*, const std::uint32_t*, const double*,
+                       const double*, double*, bool&) {
   return 0;
 }
 

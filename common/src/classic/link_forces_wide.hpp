@@ -4,7 +4,9 @@
 // the same bits. Worth a second path because the loop is bound by the divider
 // (one sqrt and one division per link), whose throughput per lane is about
 // four times the SSE2 one on the machine the benchmarks ran on.
-// Callers check wide::available() (wide.hpp) first.
+// Four links per step with AVX2 for CPUs without AVX-512F, where link_forces
+// stores each link's pull and sums per mass afterwards. Callers check
+// wide::available() or wide::avx2_available() (wide.hpp) first.
 #pragma once
 
 #include <cstddef>
@@ -17,5 +19,12 @@ namespace soda::classic::wide {
 // per mass in xy and f. Returns how many links it did.
 std::size_t add_links(double k, std::size_t n, const std::uint32_t* a, const std::uint32_t* b,
                       const double* rest, const double* xy, double* f);
+
+// The pulls (fx, fy) of links 0 .. 4*floor(n/4) - 1, with the same numbers
+// per link as add_links, stored as (fx, fy, -fx, -fy) at pull[4 i], four per
+// step (AVX2); nothing is summed. Sets `unordered` if any fx or fy is NaN
+// (leaves it otherwise). Returns how many links it did.
+std::size_t pulls_avx2(double k, std::size_t n, const std::uint32_t* a, const std::uint32_t* b,
+                       const double* rest, const double* xy, double* pull, bool& unordered);
 
 }  // namespace soda::classic::wide

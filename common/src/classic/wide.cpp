@@ -19,6 +19,15 @@ bool cpu_has_avx512f() {
 #endif
 }
 
+bool cpu_has_avx2() {
+#if defined(__x86_64__) && defined(__GNUC__)
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  return avx2;
+#else
+  return false;
+#endif
+}
+
 // Relaxed: the choice never changes a result, so no ordering is needed.
 std::atomic<bool> widest_allowed{true};
 
@@ -28,6 +37,8 @@ namespace classic::wide {
 
 bool available() { return widest_allowed.load(std::memory_order_relaxed) && cpu_has_avx512f(); }
 
+bool avx2_available() { return widest_allowed.load(std::memory_order_relaxed) && cpu_has_avx2(); }
+
 }  // namespace classic::wide
 
 void use_vector_kernels(vector_kernels k) {
@@ -36,6 +47,7 @@ void use_vector_kernels(vector_kernels k) {
 
 std::string_view vector_kernels_in_use() {
   if (classic::wide::available()) return "avx512f";
+  if (classic::wide::avx2_available()) return "avx2";
 #ifdef __SSE2__
   return "sse2";
 #else

@@ -2,8 +2,8 @@
 // numbers as apply_spring_force (spring_force.hpp) and muscle_length
 // (muscle_length.hpp) link by link, summed per mass in the same order, so
 // bit for bit the same accelerations, but computed eight links at a time
-// where the CPU has AVX-512F (chosen at run time) and two at a time with SSE2
-// otherwise (lanes doing the same IEEE operations; no FMA).
+// where the CPU has AVX-512F (chosen at run time), four with AVX2, and two at
+// a time with SSE2 otherwise (lanes doing the same IEEE operations; no FMA).
 // Positions do not change while forces are summed, so a link's force never
 // depends on an earlier link's; only the sums do, and each mass's x and y
 // sums still see the links in order.
@@ -24,6 +24,19 @@
 
 namespace soda::classic {
 
+// Which pulls each mass sums, in order (link_forces.cpp): masses grouped in
+// runs of equal link counts, each mass's entries in the 2008 order.
+struct link_forces_sum_order {
+  struct run {
+    std::uint32_t count, masses;  // links per mass, masses in the run
+  };
+  std::vector<run> runs;
+  std::vector<std::uint32_t> mass;      // in run order
+  // Per entry: the offset in the pulls of (fx, fy), or of (-fx, -fy) when the
+  // mass is the link's b end.
+  std::vector<std::uint32_t> pull_at;
+};
+
 class link_forces {
  public:
   // Copies the links of `b`, which every later call must be given.
@@ -39,13 +52,20 @@ class link_forces {
     std::vector<std::uint32_t> a, b;
     std::vector<double> rest;
   };
+  using sum_order = link_forces_sum_order;
   void add(double k, const link_set& s, const double* rest);
+  void pulls(double k, const link_set& s, const double* rest, double* out, bool& unordered) const;
+  void sum(body& b, const sum_order& order) const;
+  void sum_exactly(body& b, const sum_order& order) const;
 
   link_set springs_, muscles_;
   std::vector<double> muscle_amplitude_, muscle_sin_phase_, muscle_cos_phase_;
   std::vector<double> muscle_rest_;  // of this frame
   std::vector<double> xy_, axy_;     // positions and sums, x and y of each mass side by side
   bool wide_ = false;                // eight links per step (link_forces_wide.hpp)
+  std::vector<double> pull_;         // (fx, fy, -fx, -fy) per link, springs then muscles
+  sum_order sums_[2];                // [springs_first]
+  bool avx2_ = false;                // four links per step (link_forces_wide.hpp)
 };
 
 }  // namespace soda::classic

@@ -1,5 +1,6 @@
 // move_masses (motion.hpp). Masses move independently of each other, so eight
-// (AVX-512F, motion_wide.hpp) or two (SSE2) are moved per step, each lane
+// (AVX-512F, motion_wide.hpp), four (AVX2, the same) or two (SSE2) are moved
+// per step, each lane
 // doing the scalar code's IEEE operations (its branches become masks); only
 // the bounding box depends on the order, and it is rebuilt in order where the
 // order could show (below).
@@ -43,6 +44,7 @@ void move_masses(body& b) {
   const double f = b.friction, g = b.gravity;
   const std::size_t n = b.size();
   std::size_t i = wide::available() ? wide::move_masses(b) : 0;
+  if (wide::avx2_available()) i = wide::move_masses_avx2(b, i);
 #ifdef __SSE2__
   double *x = b.x.data(), *y = b.y.data(), *vx = b.vx.data(), *vy = b.vy.data();
   double *old_x = b.old_x.data(), *old_y = b.old_y.data(), *old_vx = b.old_vx.data(), *old_vy = b.old_vy.data();

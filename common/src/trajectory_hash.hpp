@@ -4,8 +4,14 @@
 // that moves a single bit of a single position changes it.
 // On CPUs with AVX-512F the same XXH3 runs with its AVX-512 accumulator
 // (trajectory_hash_wide.hpp): the same digest, sooner.
+// A streaming XXH3 digest depends only on the bytes, not on how they were
+// cut into updates, so values are gathered into a buffer of 32 KiB and
+// hashed a buffer at a time: one call where there were four a frame, and
+// XXH3's long-input loop instead of its per-call bookkeeping.
 #pragma once
 
+#include <algorithm>
+#include <array>
 #include <cstdint>
 #include <span>
 
@@ -32,14 +38,30 @@ class trajectory_hasher {
   trajectory_hasher& operator=(const trajectory_hasher&) = delete;
 
   void add(std::span<const double> values) {
-    if (wide_)
-      wide_hash::update(wide_, values.data(), values.size_bytes());
-    else
-      XXH3_64bits_update(state_, values.data(), values.size_bytes());
+    while (!values.empty()) {
+      const std::size_t n = std::min(values.size(), buffer_.size() - used_);
+      std::copy_n(values.data(), n, buffer_.data() + used_);
+      used_ += n;
+      values = values.subspan(n);
+      if (used_ == buffer_.size()) flush();
+    }
   }
-  std::uint64_t digest() const { return wide_ ? wide_hash::digest(wide_) : XXH3_64bits_digest(state_); }
+  std::uint64_t digest() {
+    flush();
+    return wide_ ? wide_hash::digest(wide_) : XXH3_64bits_digest(state_);
+  }
 
  private:
+  void flush() {
+    if (wide_)
+      wide_hash::update(wide_, buffer_.data(), used_ * sizeof(double));
+    else
+      XXH3_64bits_update(state_, buffer_.data(), used_ * sizeof(double));
+    used_ = 0;
+  }
+
+  std::array<double, 4096> buffer_;
+  std::size_t used_ = 0;
   wide_hash::state* wide_ = nullptr;
   XXH3_state_t* state_ = nullptr;
 };

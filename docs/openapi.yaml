@@ -16,7 +16,8 @@ info:
     server goes on) and any write 503 `busy` with Retry-After (the database stayed locked).
     Per client address (docs/security.md, "Budgets and abuse limits"): 20 accounts an hour,
     120 costly requests a minute (uploads, challenges, replays, league writes, WebSocket
-    upgrades), 64 open connections; over a limit the answer is 429 `rate_limited` (or
+    upgrades, validations, previews, evaluations), 10 previews a minute without a token (30 per
+    account with one), 60 evaluations an hour per account, 64 open connections; over a limit the answer is 429 `rate_limited` (or
     `too_many_connections`) with `Retry-After` and `retry_after` in seconds.
 servers:
   - url: http://127.0.0.1:8080
@@ -126,6 +127,7 @@ components:
         losses: {type: integer}
         placement_remaining: {type: integer, description: always 0 (a newcomer locates itself by bisection instead)}
         rank: {type: integer, nullable: true}
+        parent_id: {type: integer, nullable: true, description: "the model this one was remixed from (POST /api/models?parent=ID), or null"}
     ModelDetail:
       allOf:
         - $ref: '#/components/schemas/Model'
@@ -137,6 +139,85 @@ components:
             matches_history:
               type: array
               items: {$ref: '#/components/schemas/MatchSummary'}
+            family: {$ref: '#/components/schemas/Family'}
+    ModelLink:
+      type: object
+      additionalProperties: false
+      required: [id, name]
+      properties:
+        id: {type: integer}
+        name: {type: string}
+    Family:
+      type: object
+      additionalProperties: false
+      required: [parent, children]
+      description: "Where a model was remixed from, and what was remixed from it"
+      properties:
+        parent:
+          nullable: true
+          allOf: [{$ref: '#/components/schemas/ModelLink'}]
+        children:
+          type: array
+          maxItems: 50
+          description: the 50 newest at most, newest first
+          items: {$ref: '#/components/schemas/ModelLink'}
+    ValidModel:
+      type: object
+      additionalProperties: false
+      required: [valid, name, masses, springs, muscles, hash, duplicate_of]
+      properties:
+        valid: {type: boolean, enum: [true]}
+        name: {type: string, description: "the name in the file (may be empty)"}
+        masses: {type: integer}
+        springs: {type: integer}
+        muscles: {type: integer}
+        hash: {type: string, description: "canonical content hash, 32 hex digits"}
+        duplicate_of: {type: integer, nullable: true, description: the stored model with the same hash}
+    InvalidModel:
+      type: object
+      additionalProperties: false
+      required: [valid, error]
+      properties:
+        valid: {type: boolean, enum: [false]}
+        error:
+          type: object
+          additionalProperties: false
+          required: [code, message]
+          properties:
+            code: {type: string, enum: [invalid_model]}
+            message: {type: string, example: "Spring#1 (line 30): end 'b' refers to Mass#9, which does not exist"}
+            where: {type: string, description: "the loader's own location (Spring#7, line 12)", example: "Spring#1 (line 30)"}
+    EvaluationLeg:
+      type: object
+      additionalProperties: false
+      required: [side, score, winner, trajectory_hash]
+      properties:
+        side: {type: string, enum: [left, right], description: "the candidate's side"}
+        score: {type: integer, description: "the left side's margin, as in a bout"}
+        winner: {type: string, enum: [left, right, draw]}
+        trajectory_hash: {type: string, description: 16 hex digits}
+    EvaluationMatch:
+      type: object
+      additionalProperties: false
+      required: [id, points, bouts]
+      properties:
+        id: {type: integer, description: "the opponent's model id"}
+        points: {type: integer, description: "the candidate's match points (docs/ladder.md)"}
+        bouts:
+          type: array
+          minItems: 2
+          maxItems: 2
+          items: {$ref: '#/components/schemas/EvaluationLeg'}
+    EvaluationResult:
+      type: object
+      additionalProperties: false
+      required: [candidate, hash, opponents]
+      properties:
+        candidate: {type: integer, description: index into the request's candidates}
+        hash: {type: string, description: "canonical content hash, 32 hex digits"}
+        opponents:
+          type: array
+          items: {$ref: '#/components/schemas/EvaluationMatch'}
     MatchSummary:
       type: object
       properties:
@@ -429,6 +510,10 @@ paths:
           in: query
           description: The model's name on the ladder; default the name in the file
           schema: {type: string, maxLength: 64}
+        - name: parent
+          in: query
+          description: "The model this one was remixed from; it must exist (else 404 at `where: parent`)"
+          schema: {type: integer, minimum: 1}
       requestBody:
         required: true
         content:
@@ -444,6 +529,7 @@ paths:
         '400': {$ref: '#/components/responses/error'}
         '401': {$ref: '#/components/responses/error'}
         '403': {$ref: '#/components/responses/error'}
+        '404': {$ref: '#/components/responses/error'}
         '409':
           description: The same creature (canonical hash) is already uploaded; `existing_id` names it
           content:
@@ -489,6 +575,157 @@ paths:
         '400': {$ref: '#/components/responses/error'}
         '404': {$ref: '#/components/responses/error'}
         '500': {$ref: '#/components/responses/internal'}
+  /api/models/validate:
+    post:
+      summary: "Check a model file: its counts, hash and duplicate, or the loader's located error"
+      description: >
+        Parsing only; no token. An invalid model is a 200 with `valid: false` (the editor shows the
+        element at `where`). No natural direction: POST /api/preview gives it.
+      requestBody:
+        required: true
+        content:
+          application/xml: {}
+      responses:
+        '200':
+          description: "What the loader thinks of the file"
+          content:
+            application/json:
+              schema:
+                oneOf:
+                  - $ref: '#/components/schemas/ValidModel'
+                  - $ref: '#/components/schemas/InvalidModel'
+        '400': {$ref: '#/components/responses/error'}
+        '413': {$ref: '#/components/responses/error'}
+        '429': {$ref: '#/components/responses/rate_limited'}
+        '500': {$ref: '#/components/responses/internal'}
+  /api/preview:
+    post:
+      summary: "Play a model (its XML as the body, or model=ID) without storing anything, and answer the replay"
+      description: >
+        On the preview threads (docs/server.md, "Previews and evaluations"). Without an opponent
+        the right side is an empty model (0 masses): the model walks alone, and the trailer's
+        score and winner mean nothing. Without a token the limit is per address, with one per
+        account.
+      security: [{}, {bearer: []}]
+      parameters:
+        - name: model
+          in: query
+          description: "A stored model to preview (then no body)"
+          schema: {type: integer, minimum: 1}
+        - name: opponent
+          in: query
+          description: "A stored model to meet; none: a solo walk"
+          schema: {type: integer, minimum: 1}
+        - name: ruleset
+          in: query
+          schema: {type: string, enum: [classic, arena], default: arena}
+        - name: seconds
+          in: query
+          schema: {type: integer, minimum: 1, maximum: 20, default: 10}
+        - name: left
+          in: query
+          description: "The previewed model's direction; default as-saved alone, auto with an opponent"
+          schema: {type: string, enum: [as-saved, inverted, mirrored, auto]}
+        - name: right
+          in: query
+          schema: {type: string, enum: [as-saved, inverted, mirrored, auto], default: auto}
+      requestBody:
+        required: false
+        content:
+          application/xml: {}
+      responses:
+        '200':
+          description: "The replay, as GET /api/bouts/{id}/replay answers it (docs/replay-format.md)"
+          headers:
+            X-Soda-Distance:
+              description: "The previewed model's centroid x after the last frame less its x when placed, alone and as saved under the same rules and seconds; engine units, + is right"
+              schema: {type: number}
+            X-Soda-Natural-Direction:
+              description: "Where the model walks alone (the 60 s classic solo run that auto uses)"
+              schema: {type: string, enum: [right, left]}
+          content:
+            application/vnd.sodasumo.replay: {}
+        '400': {$ref: '#/components/responses/error'}
+        '401': {$ref: '#/components/responses/error'}
+        '404': {$ref: '#/components/responses/error'}
+        '413': {$ref: '#/components/responses/error'}
+        '422':
+          description: The file is not a valid model; `message` and `where` locate the problem
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Error'}
+        '429': {$ref: '#/components/responses/rate_limited'}
+        '500': {$ref: '#/components/responses/internal'}
+        '503':
+          description: "`busy`: the preview queue is full (Retry-After: 5); `stopping`: the server is stopping (Retry-After: 30)"
+          headers:
+            Retry-After: {schema: {type: integer}, description: seconds}
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Error'}
+  /api/evaluate:
+    post:
+      summary: "Score candidate models (not stored) in matches against stored models"
+      description: >
+        Each candidate meets each opponent in a match as the ladder plays one (two legs, automatic
+        directions), on the evaluation threads at a lower priority than the bout workers. Nothing
+        is stored. Limited per account.
+      security: [{bearer: []}]
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              type: object
+              required: [candidates, opponents]
+              properties:
+                candidates:
+                  type: array
+                  minItems: 1
+                  maxItems: 16
+                  items: {type: string, description: a model file (XML text)}
+                opponents:
+                  type: array
+                  minItems: 1
+                  maxItems: 16
+                  items: {type: integer, minimum: 1}
+                ruleset: {type: string, enum: [classic, arena], default: arena}
+                seconds: {type: integer, minimum: 1, maximum: 60, default: 20}
+      responses:
+        '200':
+          description: "Per candidate, per opponent: the match points and both legs"
+          content:
+            application/json:
+              schema:
+                type: object
+                additionalProperties: false
+                required: [results, points]
+                properties:
+                  results:
+                    type: array
+                    items: {$ref: '#/components/schemas/EvaluationResult'}
+                  points:
+                    type: array
+                    description: total match points per candidate
+                    items: {type: integer}
+        '400': {$ref: '#/components/responses/error'}
+        '401': {$ref: '#/components/responses/error'}
+        '404': {$ref: '#/components/responses/error'}
+        '413': {$ref: '#/components/responses/error'}
+        '422':
+          description: "A candidate is not a valid model; `where` is `candidates[i]: ` and the loader's location"
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Error'}
+        '429': {$ref: '#/components/responses/rate_limited'}
+        '500': {$ref: '#/components/responses/internal'}
+        '503':
+          description: "`busy`: the evaluation queue is full; `stopping`: the server is stopping (Retry-After: 30)"
+          headers:
+            Retry-After: {schema: {type: integer}, description: seconds}
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Error'}
   /api/models/{id}:
     get:
       summary: A model with its recent bouts and rating history
@@ -534,6 +771,10 @@ paths:
       parameters:
         - $ref: '#/components/parameters/offset'
         - $ref: '#/components/parameters/limit'
+        - name: q
+          in: query
+          description: "Only the rows whose model name or owner name holds this text, ignoring ASCII case; `total` counts them and each keeps its rank"
+          schema: {type: string, maxLength: 64}
       responses:
         '200':
           description: A page of the ladder

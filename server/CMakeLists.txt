@@ -33,6 +33,7 @@ add_library(sodasumo_server_lib STATIC
   src/storage/store_leagues.cpp
   src/storage/store_budgets.cpp
   src/storage/store_ladder.cpp
+  src/storage/store_family.cpp
   src/ladder/matchmaker.cpp
   src/ladder/ladder_cache.cpp
   src/ladder/ladder_service.cpp
@@ -46,6 +47,8 @@ add_library(sodasumo_server_lib STATIC
   src/bouts/replay_cache.cpp
   src/bouts/replay_queue.cpp
   src/bouts/replay_service.cpp
+  src/bouts/sandbox_bouts.cpp
+  src/bouts/sandbox.cpp
   src/http/response.cpp
   src/http/handler_guard.cpp
   src/http/router.cpp
@@ -57,6 +60,8 @@ add_library(sodasumo_server_lib STATIC
   src/http/api_bouts.cpp
   src/http/api_leagues.cpp
   src/http/api_ops.cpp
+  src/http/api_editor.cpp
+  src/http/api_evaluate.cpp
   src/http/api_live.cpp
   src/http/websocket_session.cpp
   src/live/frame_tape.cpp

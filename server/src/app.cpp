@@ -63,6 +63,7 @@ http::edge_settings edge_settings_for(const config& c, const file_limit& files) 
   http::edge_settings e;
   e.accounts_per_hour = c.accounts_per_hour;
   e.costly_per_minute = c.costly_per_minute;
+  e.previews_per_minute = c.previews_per_minute;
   e.rate_table_size = c.rate_table_size;
   e.max_connections = connection_cap(files, c.max_connections);
   e.max_connections_per_address = c.max_connections_per_address;
@@ -94,9 +95,12 @@ app::app(config c)
       replay_cache_(config_.replay_cache_bytes),
       replay_queue_({config_.replay_workers, config_.replay_queue, 10}),
       replays_(store_, models_, replay_queue_, replay_cache_),
+      preview_queue_({config_.preview_workers, config_.preview_queue, 0}),
+      evaluate_queue_({config_.evaluate_workers, config_.evaluate_queue, 10}),
+      sandbox_(models_, preview_queue_, evaluate_queue_),
       ioc_(config_.resolved_io_threads()),
       live_(ioc_, store_, replays_, metrics_, {config_.max_live_bouts, config_.max_viewers}),
-      api_({config_, store_, ladder_, pool_, replays_, metrics_, live_, ladder_service_}),
+      api_({config_, store_, ladder_, pool_, replays_, metrics_, live_, ladder_service_, sandbox_}),
       edge_(edge_settings_for(config_, files_)),
       signals_(ioc_),
       stop_timer_(ioc_) {
@@ -139,6 +143,8 @@ app::~app() {
   if (stopper_.joinable()) stopper_.join();
   leagues_.stop();
   replay_queue_.stop();
+  preview_queue_.stop();
+  evaluate_queue_.stop();
   pool_.stop();
 }
 
@@ -189,6 +195,8 @@ int app::run(bool handle_signals) {
   use_vector_kernels(config_.vector_kernels);  // before any bout starts
   pool_.start();
   replay_queue_.start();
+  preview_queue_.start();
+  evaluate_queue_.start();
   leagues_.start();
   listener_->run();
   spdlog::info("sodasumo-server listening on {}:{} ({} workers, {} IO threads, {} ladder, {} kernels)",
@@ -236,8 +244,11 @@ void app::stop() {
       // Broadcasts store their results now; workers that finish a live bout
       // after this store it straight away.
       live_.stop();
-      // Queued replays are answered 503 now rather than computed first.
+      // Queued replays, previews and evaluations are answered 503 now
+      // rather than computed first.
       replay_queue_.stop();
+      preview_queue_.stop();
+      evaluate_queue_.stop();
       pool_.stop();
       // The answers the stop gave (503 to queued replays) are posted to
       // their sessions; on a busy machine they may need longer than the

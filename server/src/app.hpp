@@ -5,8 +5,8 @@
 // Shutdown: stop accepting, stop the league scheduler (so no league bouts are
 // queued for stopping workers), let each worker finish the bout in its hands
 // (or a later start puts it back in the queue), then stop the IO threads. Exit 0.
-// Queued replays are not waited for: they are answered 503 `stopping`, and a
-// replay being computed is cancelled at its next frame.
+// Queued replays, previews and evaluations are not waited for: they are
+// answered 503 `stopping`, and one being computed is cancelled at its next frame.
 #pragma once
 
 #include <memory>
@@ -21,6 +21,7 @@
 #include "bouts/replay_cache.hpp"
 #include "bouts/replay_queue.hpp"
 #include "bouts/replay_service.hpp"
+#include "bouts/sandbox.hpp"
 #include "bouts/worker_pool.hpp"
 #include "config.hpp"
 #include "fd_limit.hpp"
@@ -69,6 +70,9 @@ class app {
   bouts::replay_cache replay_cache_;
   bouts::replay_queue replay_queue_;
   bouts::replay_service replays_;
+  bouts::replay_queue preview_queue_;
+  bouts::replay_queue evaluate_queue_;
+  bouts::sandbox sandbox_;
   boost::asio::io_context ioc_;
   live::live_service live_;
   http::api api_;

@@ -127,6 +127,40 @@ std::optional<config> parse_config(int argc, const char* const* argv, int& exit_
       ->envname("SODASUMO_REPLAY_QUEUE")
       ->check(CLI::Range(1, 10000))
       ->capture_default_str();
+  app.add_option("--preview-workers", c.preview_workers,
+                 "Threads that play previews (POST /api/preview), at the bout workers' priority")
+      ->envname("SODASUMO_PREVIEW_WORKERS")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  app.add_option("--preview-queue", c.preview_queue,
+                 "Previews that may wait; beyond that, 503 busy with Retry-After")
+      ->envname("SODASUMO_PREVIEW_QUEUE")
+      ->check(CLI::Range(1, 10000))
+      ->capture_default_str();
+  app.add_option("--previews-per-minute", c.previews_per_minute,
+                 "Previews without a token per client address per minute")
+      ->envname("SODASUMO_PREVIEWS_PER_MINUTE")
+      ->check(CLI::Range(1, 10000000))
+      ->capture_default_str();
+  app.add_option("--account-previews-per-minute", c.account_previews_per_minute,
+                 "Previews with a token per account per minute")
+      ->envname("SODASUMO_ACCOUNT_PREVIEWS_PER_MINUTE")
+      ->check(CLI::Range(1, 10000000))
+      ->capture_default_str();
+  app.add_option("--evaluate-workers", c.evaluate_workers,
+                 "Threads that play evaluations (POST /api/evaluate), below the bout workers' priority")
+      ->envname("SODASUMO_EVALUATE_WORKERS")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  app.add_option("--evaluate-queue", c.evaluate_queue,
+                 "Evaluations that may wait; beyond that, 503 busy with Retry-After")
+      ->envname("SODASUMO_EVALUATE_QUEUE")
+      ->check(CLI::Range(1, 10000))
+      ->capture_default_str();
+  app.add_option("--evaluations-per-hour", c.evaluations_per_hour, "Evaluations per account per hour")
+      ->envname("SODASUMO_EVALUATIONS_PER_HOUR")
+      ->check(CLI::Range(1, 10000000))
+      ->capture_default_str();
   app.add_option("--max-bout-attempts", c.max_bout_attempts,
                  "Times a bout may be claimed by processes that crashed before it is failed")
       ->envname("SODASUMO_MAX_BOUT_ATTEMPTS")

@@ -42,6 +42,13 @@ struct config {
   std::size_t replay_cache_bytes = std::size_t{256} << 20;
   int replay_workers = 1;  // replay threads, below the bout workers' priority
   int replay_queue = 16;   // distinct replays waiting; beyond: 503 busy
+  // Previews and evaluations (bouts/sandbox.hpp): their own threads and queues.
+  int preview_workers = 1;
+  int preview_queue = 8;    // previews waiting; beyond: 503 busy
+  int evaluate_workers = 1;  // at nice 10, below the bout workers
+  int evaluate_queue = 2;    // evaluations waiting; beyond: 503 busy
+  int account_previews_per_minute = 30;  // per account (a preview with a token)
+  int evaluations_per_hour = 60;         // per account
   int max_bout_attempts = 3;  // claims of a bout whose runs crashed the server, then failed
   bool synchronous_full = false;  // SQLite synchronous=FULL instead of NORMAL (docs/server.md)
 
@@ -50,7 +57,8 @@ struct config {
   int max_connections = 0;  // in total; 0 = the file limit less a reserve
   int max_connections_per_address = 64;
   int accounts_per_hour = 20;       // account creations per address, a bucket of this size
-  int costly_per_minute = 120;      // uploads, challenges, replays, leagues, WebSocket upgrades
+  int costly_per_minute = 120;      // uploads, challenges, replays, leagues, WebSocket upgrades, ...
+  int previews_per_minute = 10;     // previews without a token, per address
   int rate_table_size = 16384;      // addresses each limiter remembers (least recent evicted)
   std::string trusted_proxy;        // an address whose X-Forwarded-For is believed; empty = none
 

@@ -35,7 +35,16 @@ nlohmann::json model_json(const storage::model_record& m, std::optional<int> ran
           {"draws", m.draws},
           {"losses", m.losses},
           {"placement_remaining", m.placement_remaining},
-          {"rank", or_null(rank)}};
+          {"rank", or_null(rank)},
+          {"parent_id", or_null(m.parent_id)}};
+}
+
+nlohmann::json family_json(const storage::model_family& f) {
+  auto link = [](const storage::model_link& l) { return nlohmann::json{{"id", l.id}, {"name", l.name}}; };
+  nlohmann::json children = nlohmann::json::array();
+  for (const auto& c : f.children) children.push_back(link(c));
+  return {{"parent", f.parent ? link(*f.parent) : nlohmann::json(nullptr)},
+          {"children", std::move(children)}};
 }
 
 nlohmann::json bout_json(const storage::bout_record& b) {

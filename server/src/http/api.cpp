@@ -43,6 +43,9 @@ constexpr route_spec route_table[] = {
     {verb::get, "/api/ladder/progress"},
     {verb::get, "/api/ladder/matrix"},
     {verb::get, "/api/models/{id}/facts"},
+    {verb::post, "/api/models/validate", costly},
+    {verb::post, "/api/preview", route_cost::preview},
+    {verb::post, "/api/evaluate", costly},
 };
 
 }  // namespace
@@ -59,7 +62,31 @@ route_cost api::cost_of(std::size_t route) {
   return route < std::size(route_table) ? route_table[route].cost : route_cost::cheap;
 }
 
-api::api(services s) : s_(s) { add_routes(); }
+api::api(services s)
+    : s_(s),
+      account_previews_({static_cast<double>(s.settings.account_previews_per_minute),
+                         s.settings.account_previews_per_minute / 60.0},
+                        static_cast<std::size_t>(s.settings.rate_table_size)),
+      account_evaluations_({static_cast<double>(s.settings.evaluations_per_hour),
+                            s.settings.evaluations_per_hour / 3600.0},
+                           static_cast<std::size_t>(s.settings.rate_table_size)) {
+  add_routes();
+}
+
+std::optional<reply> api::over_account_rate(const request& req, const identity& who,
+                                            account_rate_limiter& limiter, const std::string& what,
+                                            int per, const char* period) const {
+  if (!who.account) return std::nullopt;
+  const auto wait = limiter.take(who.account->id);
+  if (!wait) return std::nullopt;
+  const auto seconds = std::to_string(wait->count());
+  auto res = error_response(req, beast_http::status::too_many_requests, "rate_limited",
+                            "this account has asked for " + std::to_string(per) + " " + what +
+                                " in the last " + period + "; try again in " + seconds + " s",
+                            {{"retry_after", wait->count()}});
+  res.set(beast_http::field::retry_after, seconds);
+  return make_reply(req, std::move(res));
+}
 
 void api::add_routes() {
   using self = api;
@@ -71,6 +98,7 @@ void api::add_routes() {
       &self::get_bout,     &self::get_replay,  &self::live_bout,      &self::tv,
       &self::create_league, &self::list_leagues, &self::get_league, &self::enter_league,
       &self::get_ladder_progress, &self::get_ladder_matrix, &self::get_model_facts,
+      &self::validate_model, &self::preview, &self::evaluate,
   };
   static_assert(std::size(handlers) == std::size(route_table));
   for (std::size_t i = 0; i < std::size(route_table); ++i) {

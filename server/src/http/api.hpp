@@ -10,9 +10,11 @@
 #include <variant>
 
 #include "bouts/replay_service.hpp"
+#include "bouts/sandbox.hpp"
 #include "bouts/worker_pool.hpp"
 #include "config.hpp"
 #include "http/edge_limits.hpp"
+#include "http/rate_limiter.hpp"
 #include "http/router.hpp"
 #include "http/websocket_session.hpp"
 #include "ladder/ladder_cache.hpp"
@@ -32,6 +34,7 @@ struct services {
   server::metrics& stats;
   live::live_service& live;
   ladder::ladder_service& ladder_facts;
+  bouts::sandbox& sandbox;
 };
 
 // Who made a request: an account, the admin, or both unknown (no token).
@@ -94,6 +97,16 @@ class api {
   void list_leagues(const request&, const route_match&, responder) const;
   void get_league(const request&, const route_match&, responder) const;
   void enter_league(const request&, const route_match&, responder) const;
+  // api_editor.cpp
+  void validate_model(const request&, const route_match&, responder) const;
+  void preview(const request&, const route_match&, responder) const;
+  // api_evaluate.cpp
+  void evaluate(const request&, const route_match&, responder) const;
+  // The per-account limit of `limiter` for `who`: the 429 to answer, or
+  // nothing (the admin is not limited).
+  std::optional<reply> over_account_rate(const request& req, const identity& who,
+                                         account_rate_limiter& limiter, const std::string& what,
+                                         int per, const char* period) const;
   // api_ops.cpp
   void healthz(const request&, const route_match&, responder) const;
   void get_metrics(const request&, const route_match&, responder) const;
@@ -101,6 +114,10 @@ class api {
 
   services s_;
   router router_;
+  // Per-account limits (per-address ones are at the edge): a preview with a
+  // token, an evaluation. Thread-safe; mutable because handlers are const.
+  mutable account_rate_limiter account_previews_;
+  mutable account_rate_limiter account_evaluations_;
   std::atomic<bool> stopping_{false};
 };
 

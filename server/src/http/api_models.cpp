@@ -13,6 +13,11 @@ namespace {
 
 using status = beast_http::status;
 
+// GET /api/models/{id} lists at most this many children (the newest).
+constexpr int max_family_children = 50;
+// A ladder search is a name or owner fragment: longer than any name can be is a mistake.
+constexpr std::size_t max_ladder_query = 64;
+
 reply bad_parameter_reply(const request& req, const bad_parameter& p) {
   return error_reply(req, status::bad_request, "bad_parameter", p.message, {{"where", p.where}});
 }
@@ -51,6 +56,18 @@ void api::upload_model(const request& req, const route_match& m, responder respo
     return respond(error_reply(req, status::bad_request, "bad_parameter",
                                "a model name is 1 to 64 printable characters",
                                {{"where", "name"}}));
+  }
+  if (auto it = query->find("parent"); it != query->end()) {
+    nm.parent_id = parse_id(it->second);
+    if (!nm.parent_id) {
+      return respond(error_reply(req, status::bad_request, "bad_parameter",
+                                 "parent must be a model id", {{"where", "parent"}}));
+    }
+    if (!s_.store.model(*nm.parent_id)) {
+      return respond(error_reply(req, status::not_found, "not_found",
+                                 "there is no model " + it->second + " to be this one's parent",
+                                 {{"where", "parent"}}));
+    }
   }
   nm.xml = req.body();
   nm.hash = canonical_hash(*loaded);
@@ -128,6 +145,7 @@ void api::get_model(const request& req, const route_match& m, responder respond)
     history.push_back(match_json(match, model->id));
   }
   out["matches_history"] = std::move(history);
+  out["family"] = family_json(s_.store.family_of(model->id, max_family_children));
   respond(json_reply(req, status::ok, out));
 }
 
@@ -175,6 +193,15 @@ void api::get_ladder(const request& req, const route_match& m, responder respond
   if (!query) return respond(bad_parameter_reply(req, query.error()));
   const auto page = parse_paging(*query);
   if (!page) return respond(bad_parameter_reply(req, page.error()));
+  if (auto it = query->find("q"); it != query->end() && !it->second.empty()) {
+    if (it->second.size() > max_ladder_query) {
+      return respond(error_reply(req, status::bad_request, "bad_parameter",
+                                 "q is at most " + std::to_string(max_ladder_query) + " bytes",
+                                 {{"where", "q"}}));
+    }
+    return respond(json_reply(req, status::ok,
+                              *s_.ladder.search(it->second, page->offset, page->limit)));
+  }
   respond(json_reply(req, status::ok, *s_.ladder.page(page->offset, page->limit)));
 }
 

@@ -1,8 +1,10 @@
 // The abuse limits applied before a request reaches its handler
 // (docs/security.md, "Budgets and abuse limits"): per client address, a
 // bucket for account creation and one for the costly routes (uploads,
-// challenges, replays, league writes, WebSocket upgrades), each refused with
-// 429, Retry-After and a JSON error; and the connection limiter the listener
+// challenges, replays, league writes, WebSocket upgrades, previews,
+// validations, evaluations), and one for anonymous previews (a preview with a
+// token is limited per account instead, by the api), each refused with 429,
+// Retry-After and a JSON error; and the connection limiter the listener
 // admits connections with.
 //
 // The client address is the peer's, except behind `trusted_proxy`: from that
@@ -26,11 +28,13 @@ enum class route_cost {
   cheap,    // reads
   account,  // POST /api/accounts
   costly,   // CPU, storage or a long-lived connection per request
+  preview,  // costly, and without a token also the address's preview bucket
 };
 
 struct edge_settings {
   int accounts_per_hour = 20;
   int costly_per_minute = 120;
+  int previews_per_minute = 10;  // anonymous previews per address
   int rate_table_size = 16384;
   int max_connections = 1024;
   int max_connections_per_address = 64;
@@ -52,6 +56,7 @@ class edge_limits {
   edge_settings settings_;
   rate_limiter accounts_;
   rate_limiter costly_;
+  rate_limiter previews_;
   std::shared_ptr<connection_limiter> connections_;
 };
 

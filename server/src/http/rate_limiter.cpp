@@ -5,11 +5,13 @@
 
 namespace soda::server::http {
 
-rate_limiter::rate_limiter(rate r, std::size_t max_entries)
+template <class Key, class Hash>
+keyed_rate_limiter<Key, Hash>::keyed_rate_limiter(rate r, std::size_t max_entries)
     : rate_(r), max_entries_(std::max<std::size_t>(1, max_entries)) {}
 
-std::optional<std::chrono::seconds> rate_limiter::take(const client_address& who,
-                                                       clock::time_point now) {
+template <class Key, class Hash>
+std::optional<std::chrono::seconds> keyed_rate_limiter<Key, Hash>::take(const Key& who,
+                                                                        clock::time_point now) {
   std::scoped_lock lock(mutex_);
   auto it = index_.find(who);
   if (it == index_.end()) {
@@ -34,9 +36,13 @@ std::optional<std::chrono::seconds> rate_limiter::take(const client_address& who
   return std::chrono::seconds(static_cast<long long>(std::ceil(std::max(1.0, wait))));
 }
 
-std::size_t rate_limiter::size() const {
+template <class Key, class Hash>
+std::size_t keyed_rate_limiter<Key, Hash>::size() const {
   std::scoped_lock lock(mutex_);
   return index_.size();
 }
+
+template class keyed_rate_limiter<client_address, client_address_hash>;
+template class keyed_rate_limiter<std::int64_t>;
 
 }  // namespace soda::server::http

@@ -69,6 +69,38 @@ std::shared_ptr<const std::string> ladder_cache::page(int offset, int limit) {
   }
 }
 
+namespace {
+
+char fold(char c) { return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c; }
+
+bool contains_folded(std::string_view haystack, std::string_view needle) {
+  return std::search(haystack.begin(), haystack.end(), needle.begin(), needle.end(),
+                     [](char a, char b) { return fold(a) == fold(b); }) != haystack.end();
+}
+
+}  // namespace
+
+std::shared_ptr<const std::string> ladder_cache::search(std::string_view text, int offset, int limit) {
+  auto s = current();
+  nlohmann::json entries = nlohmann::json::array();
+  int total = 0;
+  for (std::size_t i = 0; i < s->rows.size(); ++i) {
+    const auto& row = s->rows[i];
+    if (!contains_folded(row.name, text) && !contains_folded(row.owner_name, text)) continue;
+    if (total >= offset && total < offset + limit) {
+      entries.push_back(ladder_entry_json(row, static_cast<int>(i) + 1));
+    }
+    ++total;
+  }
+  nlohmann::json body{{"ladder", std::move(entries)},
+                      {"total", total},
+                      {"offset", offset},
+                      {"limit", limit},
+                      {"generation", s->generation},
+                      {"progress", s->progress}};
+  return std::make_shared<const std::string>(to_json_text(body));
+}
+
 std::optional<int> ladder_cache::rank_of(storage::row_id model) {
   auto s = current();
   if (auto it = s->ranks.find(model); it != s->ranks.end()) return it->second;

@@ -12,6 +12,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -32,6 +33,10 @@ class ladder_cache {
   void invalidate();
   // The JSON body of one page.
   std::shared_ptr<const std::string> page(int offset, int limit);
+  // A page of the rows whose model name or owner name holds `text`, ignoring
+  // ASCII case; `total` counts those rows and each keeps its ladder rank.
+  // Not kept: every query is a filter over the snapshot's rows.
+  std::shared_ptr<const std::string> search(std::string_view text, int offset, int limit);
   // 1-based rank of an active model.
   std::optional<int> rank_of(storage::row_id model);
   std::uint64_t generation() const;

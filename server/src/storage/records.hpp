@@ -36,6 +36,7 @@ struct model_record {
   int matches = 0, wins = 0, draws = 0, losses = 0;
   int placement_remaining = 0;
   std::optional<int> natural_direction;
+  std::optional<row_id> parent_id;  // the model this one was remixed from
 };
 
 // A model as the upload handler has checked it.
@@ -45,6 +46,17 @@ struct new_model {
   std::string xml;
   std::string hash;
   int masses = 0, springs = 0, muscles = 0;
+  std::optional<row_id> parent_id = std::nullopt;  // checked to exist by the caller
+};
+
+// A model's family: where it was remixed from and what was remixed from it.
+struct model_link {
+  row_id id = 0;
+  std::string name;
+};
+struct model_family {
+  std::optional<model_link> parent;
+  std::vector<model_link> children;  // newest first
 };
 
 // What a bout is asked to be.

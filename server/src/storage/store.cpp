@@ -31,7 +31,7 @@ std::optional<int> opt_int(const SQLite::Column& c) {
 constexpr const char* model_columns =
     "m.id, m.owner_id, a.name, m.name, m.masses, m.springs, m.muscles, m.canonical_hash, "
     "m.created, m.retired, m.rating, m.deviation, m.volatility, m.matches, m.wins, m.draws, "
-    "m.losses, m.placement_remaining, m.natural_direction "
+    "m.losses, m.placement_remaining, m.natural_direction, m.parent_id "
     "FROM models m JOIN accounts a ON a.id = m.owner_id";
 
 model_record read_model(Statement& q) {
@@ -54,6 +54,7 @@ model_record read_model(Statement& q) {
   m.losses = q.getColumn(16).getInt();
   m.placement_remaining = q.getColumn(17).getInt();
   m.natural_direction = opt_int(q.getColumn(18));
+  if (!q.getColumn(19).isNull()) m.parent_id = q.getColumn(19).getInt64();
   return m;
 }
 
@@ -228,8 +229,8 @@ std::variant<model_record, upload_refusal> store::insert_model(const new_model& 
 
   Statement ins(db_,
                 "INSERT INTO models(owner_id, name, xml, canonical_hash, masses, springs, muscles, "
-                "rating, deviation, volatility, placement_remaining) "
-                "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, 0, 0)");
+                "rating, deviation, volatility, placement_remaining, parent_id) "
+                "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, 0, 0, ?)");
   ins.bind(1, m.owner_id);
   ins.bind(2, m.name);
   ins.bind(3, m.xml);
@@ -239,6 +240,7 @@ std::variant<model_record, upload_refusal> store::insert_model(const new_model& 
   ins.bind(7, m.muscles);
   ins.bind(8, settings_.initial_rating);
   ins.bind(9, settings_.initial_uncertainty);
+  bind_optional(ins, 10, m.parent_id);
   ins.exec();
   const row_id id = db_.getLastInsertRowid();
   txn.commit();

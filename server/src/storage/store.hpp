@@ -102,6 +102,9 @@ class store {
   std::optional<model_record> retire_model(row_id id);
   void set_natural_direction(row_id id, int direction);
   std::vector<match_record> matches_of(row_id model_id, int limit);
+  // ---- families (store_family.cpp)
+  // The parent (if any) and at most `max_children` children, newest first.
+  model_family family_of(row_id model_id, int max_children);
 
   // ---- ladder
   // Active models, best first: rating, then lower deviation, then lower id.

@@ -13,3 +13,12 @@ if(SODA_BUILD_SERVER)
   add_executable(ladder_bench ladder_bench.cpp)
   target_link_libraries(ladder_bench PRIVATE sodasumo_server_lib soda_warnings benchmark::benchmark)
 endif()
+
+# preview_bench: POST /api/preview's time to the first frame (issue 14).
+if(SODA_BUILD_SERVER)
+  add_executable(preview_bench preview_bench.cpp)
+  target_link_libraries(preview_bench PRIVATE sodasumo_server_lib soda_warnings benchmark::benchmark)
+  target_compile_definitions(preview_bench PRIVATE
+    SODA_SHARED_MODELS="${SODA_SHARED_MODELS}"
+    SODA_PROJECT_MODELS="${CMAKE_SOURCE_DIR}/models")
+endif()

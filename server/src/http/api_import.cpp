@@ -71,6 +71,12 @@ void api::import_model(const request& req, const route_match&, responder respond
     }
     name = it->get<std::string>();
   }
+  std::optional<storage::row_id> parent;
+  if (body.contains("parent")) {
+    const auto id = model_id_field(body, "parent");
+    if (!id) return respond(bad_parameter_reply(req, id.error()));
+    parent = *id;
+  }
   std::string text = given.get<std::string>();
   if (key == "ref") {
     auto expanded = import::expand_ref(settings.url_template, text);
@@ -81,7 +87,7 @@ void api::import_model(const request& req, const route_match&, responder respond
   if (!target) return respond(refusal_reply(req, target.error()));
 
   s_.imports.fetch(std::move(*target), [this, shape = shape_of(req), owner = *who->account, name,
-                                        respond](import::fetch_result fetched) {
+                                        parent, respond](import::fetch_result fetched) {
     // On the import thread: outside the IO threads' guard, so under its own.
     guard(shape, s_.stats, respond, [&](responder answer) {
       if (!fetched) return answer(refusal_reply(shape, fetched.error()));
@@ -90,7 +96,7 @@ void api::import_model(const request& req, const route_match&, responder respond
                                             "the file at " + fetched->from.url + " is not a model file: " + *why,
                                             "url"}));
       }
-      accept_model(shape, owner, fetched->body, name, fetched->from.file_stem, answer);
+      accept_model(shape, owner, fetched->body, name, fetched->from.file_stem, parent, answer);
     });
   });
 }

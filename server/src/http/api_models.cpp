@@ -13,6 +13,11 @@ namespace {
 
 using status = beast_http::status;
 
+// GET /api/models/{id} lists at most this many children (the newest).
+constexpr int max_family_children = 50;
+// A ladder search is a name or owner fragment: longer than any name can be is a mistake.
+constexpr std::size_t max_ladder_query = 64;
+
 reply bad_parameter_reply(const request& req, const bad_parameter& p) {
   return error_reply(req, status::bad_request, "bad_parameter", p.message, {{"where", p.where}});
 }
@@ -30,12 +35,20 @@ void api::upload_model(const request& req, const route_match& m, responder respo
   if (!query) return respond(bad_parameter_reply(req, query.error()));
   std::optional<std::string> name;
   if (auto it = query->find("name"); it != query->end()) name = it->second;
-  accept_model(req, *who->account, req.body(), std::move(name), "unnamed", respond);
+  std::optional<storage::row_id> parent;
+  if (auto it = query->find("parent"); it != query->end()) {
+    parent = parse_id(it->second);
+    if (!parent) {
+      return respond(error_reply(req, status::bad_request, "bad_parameter",
+                                 "parent must be a model id", {{"where", "parent"}}));
+    }
+  }
+  accept_model(req, *who->account, req.body(), std::move(name), "unnamed", parent, respond);
 }
 
 void api::accept_model(const request& req, const storage::account& owner, std::string_view xml,
                        std::optional<std::string> name, const std::string& fallback_name,
-                       const responder& respond) const {
+                       std::optional<storage::row_id> parent, const responder& respond) const {
   if (xml.empty()) {
     return respond(error_reply(req, status::unprocessable_entity, "invalid_model",
                                "the body is empty; send the model's XML as the body",
@@ -56,6 +69,15 @@ void api::accept_model(const request& req, const storage::account& owner, std::s
     return respond(error_reply(req, status::bad_request, "bad_parameter",
                                "a model name is 1 to 64 printable characters",
                                {{"where", "name"}}));
+  }
+  if (parent) {
+    if (!s_.store.model(*parent)) {
+      return respond(error_reply(req, status::not_found, "not_found",
+                                 "there is no model " + std::to_string(*parent) +
+                                     " to be this one's parent",
+                                 {{"where", "parent"}}));
+    }
+    nm.parent_id = parent;
   }
   nm.xml = std::string(xml);
   nm.hash = canonical_hash(*loaded);
@@ -133,6 +155,7 @@ void api::get_model(const request& req, const route_match& m, responder respond)
     history.push_back(match_json(match, model->id));
   }
   out["matches_history"] = std::move(history);
+  out["family"] = family_json(s_.store.family_of(model->id, max_family_children));
   respond(json_reply(req, status::ok, out));
 }
 
@@ -180,6 +203,15 @@ void api::get_ladder(const request& req, const route_match& m, responder respond
   if (!query) return respond(bad_parameter_reply(req, query.error()));
   const auto page = parse_paging(*query);
   if (!page) return respond(bad_parameter_reply(req, page.error()));
+  if (auto it = query->find("q"); it != query->end() && !it->second.empty()) {
+    if (it->second.size() > max_ladder_query) {
+      return respond(error_reply(req, status::bad_request, "bad_parameter",
+                                 "q is at most " + std::to_string(max_ladder_query) + " bytes",
+                                 {{"where", "q"}}));
+    }
+    return respond(json_reply(req, status::ok,
+                              *s_.ladder.search(it->second, page->offset, page->limit)));
+  }
   respond(json_reply(req, status::ok, *s_.ladder.page(page->offset, page->limit)));
 }
 

@@ -7,12 +7,14 @@ import * as upload from "./pages/upload.js";
 import * as bout from "./pages/bout.js";
 import * as tv from "./pages/tv.js";
 import * as leagues from "./pages/leagues.js";
+import * as build from "./pages/build.js";
 
 const routes = [
   [/^\/$/, ladder, "ladder"],
   [/^\/models\/(?<id>\d+)$/, model, "ladder-model"],
   [/^\/upload$/, upload, "upload"],
   [/^\/bouts\/(?<id>\d+)$/, bout, "bout"],
+  [/^\/build$/, build, "build"],
   [/^\/tv$/, tv, "tv"],
   [/^\/leagues$/, { render: leagues.renderList }, "leagues"],
   [/^\/leagues\/(?<id>\d+)$/, { render: leagues.renderLeague }, "leagues-league"],

@@ -40,12 +40,14 @@ export function parseModelXml(text) {
   if (err) throw new Error("not well-formed XML");
   const modelEl = [...doc.getElementsByTagName("object")].find((o) => (o.getAttribute("id") || "").startsWith("Model#"));
   if (!modelEl) throw new Error("not a SodaConstructor model");
-  const masses = [], links = [];
+  const masses = [], links = [], nodes = [];
   for (const o of doc.getElementsByTagName("object")) {
     const id = o.getAttribute("id") || "";
     let n;
     if ((n = idNumber(id, "Mass#")) !== null) {
-      masses.push({ id, n, x: num(o, "x", 0), y: num(o, "y", 0) });
+      masses.push({ id, n, x: num(o, "x", 0), y: num(o, "y", 0), vx: num(o, "vx", 0), vy: num(o, "vy", 0) });
+    } else if ((n = idNumber(id, "Node#")) !== null) {
+      nodes.push({ id, n, x: num(o, "x", 0), y: num(o, "y", 0) });
     } else if ((n = idNumber(id, "Spring#")) !== null || (n = idNumber(id, "Muscle#")) !== null) {
       const muscle = id.startsWith("Muscle#");
       links.push({ id, n, muscle, a: ref(o, "a"), b: ref(o, "b"), restLength: num(o, "restLength"),
@@ -59,10 +61,23 @@ export function parseModelXml(text) {
   for (const l of links) {
     const a = index.get(l.a), b = index.get(l.b);
     if (a === undefined || b === undefined) continue;
-    (l.muscle ? muscles : springs).push({ a, b, restLength: l.restLength, amplitude: l.amplitude, phase: l.phase });
+    (l.muscle ? muscles : springs).push({ n: l.n, a, b, restLength: l.restLength, amplitude: l.amplitude, phase: l.phase });
   }
   const waveObj = field(modelEl, "wave")?.firstElementChild || null;
+  const int = (name, fallback) => { const v = num(modelEl, name, fallback); return Number.isFinite(v) ? Math.trunc(v) : fallback; };
+  const bool = field(modelEl, "autoReverse")?.firstElementChild?.textContent.trim();
+  // Every field the C++ loader reads, with its defaults, for the editor (js/editor/doc.js).
+  const world = {
+    name: str(modelEl, "name"), comment: str(modelEl, "comment"),
+    friction: num(modelEl, "friction", 0.05), gravity: num(modelEl, "gravity", 0.1), springyness: num(modelEl, "springyness", 0.3),
+    surfaceFriction: num(modelEl, "surfaceFriction", 0.1), surfaceReflection: num(modelEl, "surfaceReflection", -0.75),
+    waveAmplitude: num(waveObj, "amplitude", 0.5), wavePhase: num(waveObj, "phase", 0), waveSpeed: num(waveObj, "speed", 0.02),
+    waveDirection: str(waveObj, "direction"),
+    autoReverse: bool === undefined ? true : bool === "true" || bool === "1",
+    gravityDirection: int("gravityDirection", 1), width: int("width", 0), height: int("height", 0),
+  };
   return {
+    world, nodes,
     name: str(modelEl, "name"),
     comment: str(modelEl, "comment"),
     friction: num(modelEl, "friction"),

@@ -261,6 +261,7 @@ export class Player {
     drawSide(ctx, frame, 0, L, H.left.links, X, Y, s, COLORS.left, COLORS.leftMuscle, COLORS.leftMass);
     drawSide(ctx, frame, 2 * L, Rm, H.right.links, X, Y, s, COLORS.right, COLORS.rightMuscle, COLORS.rightMass);
     this.shown = f;
+    if (this.onFirstDraw) this.onFirstDraw();
     this.updateControls();
   }
 

@@ -6,13 +6,22 @@ import { api, account, ApiError } from "./api.js";
 /** A box that shows the signed-in account, or a form to register; calls onChange after either. */
 export function accountBox(onChange = () => {}) {
   const box = h("section", { class: "card account", "aria-labelledby": "account-title" });
+  // The token of an account registered just now: shown in this box until the page changes, since
+  // the server never shows it again.
+  let fresh = null;
   const render = () => {
     clear(box);
     if (account.token) {
+      const copy = h("button", { type: "button", class: "btn small secondary", onclick: () => {
+        navigator.clipboard?.writeText(fresh).then(() => { copy.textContent = "Copied"; }, () => {});
+      } }, "Copy");
       box.append(
         h("h2", { id: "account-title" }, "Account"),
         h("p", {}, "Signed in as ", h("strong", { class: "account-name" }, account.name || "(token)"), ". ",
           "Your token is kept in this browser."),
+        fresh ? h("div", { class: "token-once", role: "status" },
+          h("p", {}, h("strong", {}, "Your token, shown this once: "), "keep it somewhere safe to sign in from another browser."),
+          h("p", { class: "token-row" }, h("code", { class: "token-value" }, fresh), copy)) : null,
         h("button", { type: "button", class: "btn secondary small", onclick: () => {
           if (confirm("Forget the token? Without it you cannot upload as this account again.")) { account.forget(); render(); onChange(); }
         } }, "Sign out"),
@@ -29,6 +38,7 @@ export function accountBox(onChange = () => {}) {
       try {
         const a = await api.register(nameInput.value.trim());
         account.save(a.name, a.token);
+        fresh = a.token;
         render(); onChange();
       } catch (err) {
         msg.textContent = err instanceof ApiError ? err.message : String(err);

@@ -1,9 +1,10 @@
 // The bout player: one canvas and its controls, for a stored replay (decodeReplay) or a live
 // stream (ReplayStream, fed by live.js). Frames play at the engine's 50 frames/s times the speed.
-// Keyboard: space play/pause, left/right one frame (shift: one second), up/down speed,
-// Home/End first/last frame, L back to live.
+// Keyboard: space or K play/pause, left/right or , . one frame (shift: one second), up/down speed,
+// Home/End first/last frame, F full screen, L back to live. The seek bar marks the keyframes
+// (the replay's seek points) and, once known, the first contact; "Link" copies ?t=seconds.
 
-import { h } from "./util.js";
+import { h, clear } from "./util.js";
 import { COLORS, fitCanvas } from "./draw.js";
 import { frameAtOrBefore } from "./replay.js";
 
@@ -49,6 +50,16 @@ export class Player {
     this.restartBtn = h("button", { type: "button", class: "btn icon secondary", "aria-label": "Back to the start", title: "Start (Home)",
       onclick: () => this.seek(this.firstFrame()) }, icon("restart"));
     this.seekInput = h("input", { type: "range", min: 0, max: 0, value: 0, step: 1, class: "seek", "aria-label": "Seek to frame" });
+    this.markers = h("div", { class: "seek-markers", "aria-hidden": "true" });
+    this.seekWrap = h("div", { class: "seek-wrap" }, this.markers, this.seekInput);
+    this.backBtn = h("button", { type: "button", class: "btn icon secondary step-back", "aria-label": "One frame back", title: "One frame back (←)",
+      onclick: () => this.step(-1) }, icon("back"));
+    this.fwdBtn = h("button", { type: "button", class: "btn icon secondary step-forward", "aria-label": "One frame forward", title: "One frame forward (→)",
+      onclick: () => this.step(1) }, icon("forward"));
+    this.fsBtn = h("button", { type: "button", class: "btn icon secondary fullscreen", "aria-label": "Full screen", title: "Full screen (F)",
+      onclick: () => this.toggleFullscreen() }, icon("fullscreen"));
+    this.linkBtn = h("button", { type: "button", class: "btn small secondary moment-link", title: "Copy a link to this moment",
+      hidden: !this.opts.momentLinks, onclick: () => this.copyMomentLink() }, "Link");
     this.seekInput.addEventListener("input", () => { this.following = false; this.seek(Number(this.seekInput.value), true); });
     this.speedSelect = h("select", { class: "speed", "aria-label": "Playback speed", title: "Speed (up/down)" },
       SPEEDS.map((s) => h("option", { value: s, selected: s === 1 }, `${s}×`)));
@@ -56,7 +67,7 @@ export class Player {
     this.frameText = h("span", { class: "frame-counter", "aria-label": "Frame" }, "–");
     this.liveBtn = h("button", { type: "button", class: "btn small", hidden: true, onclick: () => this.goLive() }, "Go live");
     this.controls = h("div", { class: "player-controls" },
-      this.restartBtn, this.playBtn, this.seekInput, this.speedSelect, this.frameText, this.liveBtn);
+      this.restartBtn, this.backBtn, this.playBtn, this.fwdBtn, this.seekWrap, this.speedSelect, this.frameText, this.liveBtn, this.linkBtn, this.fsBtn);
     this.legend = h("p", { class: "player-legend" },
       h("span", { class: "key centre" }), "centre line ", h("span", { class: "key contact" }), "first contact ",
       h("span", { class: "key spring-l" }), "springs ", h("span", { class: "key muscle-l" }), "muscles ",
@@ -82,14 +93,78 @@ export class Player {
     this.liveBadge.hidden = !live;
     this.liveBadge.textContent = "LIVE";
     this.setMessage("");
+    this.ended = false;
+    this.frameStage();
+    this.drawMarkers();
     this.updateScore();
     this.dirty = true;
     this.kick();
   }
 
+  /**
+   * The stage's shape from the creatures' extent (every keyframe of a stored replay, the first
+   * frame of a live one), so the picture is the creatures and not the sky. The TV fills its window
+   * instead, and draw() centres the creatures there.
+   */
+  frameStage() {
+    const R = this.replay, H = R.header;
+    const L = H.left.masses, M = H.right.masses;
+    let x0 = Infinity, x1 = -Infinity, y1 = 0;
+    const look = (fr) => {
+      if (!fr) return;
+      let a = Infinity, b = -Infinity;
+      for (let i = 0; i < L; i++) { a = Math.min(a, fr[i]); b = Math.max(b, fr[i]); y1 = Math.max(y1, fr[L + i]); }
+      for (let i = 0; i < M; i++) { a = Math.min(a, fr[2 * L + i]); b = Math.max(b, fr[2 * L + i]); y1 = Math.max(y1, fr[2 * L + M + i]); }
+      if (b - a > x1 - x0) { x0 = a; x1 = b; }
+    };
+    const N = Math.max(1, H.keyframeInterval || 50);
+    if (this.live) look(frameAtOrBefore(R, Math.max(0, R.current)));
+    else for (let f = 0; f <= H.frames; f += N) look(R.frames[f]);
+    if (!isFinite(x0) || this.opts.tv) { this.stage.style.aspectRatio = ""; return; }
+    const viewW = Math.max(MIN_VIEW, (x1 - x0) * 1.2);
+    const viewH = Math.max(40, y1 * 1.35) / 0.84;
+    this.stage.style.aspectRatio = String(Math.max(1.6, Math.min(3.2, viewW / viewH)).toFixed(3));
+  }
+
+  /** Ticks on the seek bar: every keyframe, and the first contact once the trailer tells it. */
+  drawMarkers() {
+    clear(this.markers);
+    const R = this.replay;
+    if (!R || !R.header || !R.header.frames) return;
+    const F = R.header.frames, N = R.header.keyframeInterval;
+    const pct = (f) => `${(100 * f) / F}%`;
+    if (N > 0 && F / N <= 400) {
+      for (let f = N; f < F; f += N) this.markers.append(h("span", { class: "mark keyframe", style: `left: ${pct(f)}` }));
+    }
+    const c = R.trailer && R.trailer.contact;
+    if (c) this.markers.append(h("span", { class: "mark contact", style: `left: ${pct(c.frame)}`, title: `first contact, frame ${c.frame}` }));
+    this.markersFor = R.trailer ? "trailer" : "header";
+  }
+
+  toggleFullscreen() {
+    if (document.fullscreenElement) document.exitFullscreen?.().catch(() => {});
+    else (this.opts.fullscreenEl || this.el).requestFullscreen?.().catch(() => {});
+  }
+
+  /** The page's address with ?t= at the current moment (seconds, one decimal). */
+  momentUrl() {
+    const u = new URL(location.href);
+    u.searchParams.set("t", (Math.floor(this.pos) / FPS).toFixed(1));
+    return u.toString();
+  }
+  copyMomentLink() {
+    const url = this.momentUrl();
+    history.replaceState(null, "", url);
+    navigator.clipboard?.writeText(url).then(() => { this.linkBtn.textContent = "Copied"; setTimeout(() => { this.linkBtn.textContent = "Link"; }, 1500); }, () => {});
+  }
+
+  /** Shows the moment at t seconds, paused (a ?t= link). */
+  seekSeconds(t) { if (this.replay) { this.pause(); this.seek(t * FPS); } }
+
   /** A live stream got frames (or its trailer). */
   update() {
     if (!this.replay) return;
+    if (this.replay.trailer && this.markersFor !== "trailer") this.drawMarkers();
     if (this.live && this.replay.trailer) this.liveBadge.textContent = "ENDED";
     this.dirty = true;
     this.kick();
@@ -141,13 +216,16 @@ export class Player {
     const t = e.target;
     const tag = t && t.tagName;
     if (tag === "TEXTAREA" || tag === "SELECT" || (tag === "INPUT" && t.type !== "range")) return;
+    if (this.opts.scopedKeys && !this.el.contains(t)) return;   // a page with keys of its own
     if (tag === "INPUT" && t.type === "range" && e.key.startsWith("Arrow")) return;  // the slider's own
     switch (e.key) {
       case " ":
         if (tag === "BUTTON") return;   // the button's own click
         this.toggle(); break;
-      case "ArrowLeft": this.step(e.shiftKey ? -FPS : -1); break;
-      case "ArrowRight": this.step(e.shiftKey ? FPS : 1); break;
+      case "k": case "K": this.toggle(); break;
+      case "ArrowLeft": case ",": this.step(e.shiftKey ? -FPS : -1); break;
+      case "ArrowRight": case ".": this.step(e.shiftKey ? FPS : 1); break;
+      case "f": case "F": this.toggleFullscreen(); break;
       case "ArrowUp": this.setSpeed(SPEEDS[Math.min(SPEEDS.length - 1, SPEEDS.indexOf(this.speed) + 1)]); break;
       case "ArrowDown": this.setSpeed(SPEEDS[Math.max(0, SPEEDS.indexOf(this.speed) - 1)]); break;
       case "Home": this.pause(); this.seek(this.firstFrame()); break;
@@ -230,7 +308,10 @@ export class Player {
       this.cam.w = targetW > this.cam.w ? targetW : this.cam.w + (targetW - this.cam.w) * k * 0.5;
     }
     const s = w / this.cam.w;
-    const groundY = hh * 0.84;
+    // The creatures' height in view, eased like the width; the ground sits so that they are
+    // centred when the view is wider than they are tall (the TV), and low otherwise.
+    this.cam.y1 = this.cam.y1 === undefined || dt === 0 ? y1 : this.cam.y1 + (y1 - this.cam.y1) * (1 - Math.exp(-dt / 300));
+    const groundY = Math.max(hh * 0.6, Math.min(hh * 0.84, hh * 0.45 + this.cam.y1 * s * 0.5));
     const X = (x) => (x - this.cam.cx) * s + w / 2;
     const Y = (y) => groundY - y * s;
 
@@ -288,6 +369,7 @@ export class Player {
     const end = R && R.trailer && Math.floor(this.pos) >= R.header.frames;
     this.scoreBox.hidden = !end;
     if (!end) return;
+    if (!this.ended) { this.ended = true; if (this.opts.onEnd) this.opts.onEnd(); }
     const t = R.trailer, H = R.header;
     const text = t.winner === "draw" ? `Draw · score ${t.score}`
       : `${(t.winner === "left" ? H.left.name : H.right.name) || t.winner} wins · score ${t.score > 0 ? "+" : ""}${t.score}`;
@@ -310,6 +392,9 @@ const ICONS = {
   play: "M5 3.5v13l11-6.5z",
   pause: "M5 3.5h3.5v13H5zM11.5 3.5H15v13h-3.5z",
   restart: "M4 3.5h2.2v13H4zM16.5 3.5v13L7.5 10z",
+  back: "M13.8 3.5h2.2v13h-2.2zM12 3.5v13L4 10z",
+  forward: "M4 3.5h2.2v13H4zM8 3.5v13l8-6.5z",
+  fullscreen: "M3 3h5v2H5v3H3zM12 3h5v5h-2V5h-3zM3 12h2v3h3v2H3zM15 12h2v5h-5v-2h3z",
 };
 function icon(name) {
   const ns = "http://www.w3.org/2000/svg";

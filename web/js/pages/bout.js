@@ -16,14 +16,17 @@ export async function render(main, params, query) {
     return;
   }
   document.title = `Bout ${id} · SodaSumo`;
-  const player = new Player();
+  // The result stays hidden until the replay reaches its end, or until the reader asks for it.
+  let revealed = false;
+  const reveal = () => { if (!revealed) { revealed = true; renderInfo(info, bout, revealed, reveal); } };
+  const player = new Player({ momentLinks: true, onEnd: reveal });
   const info = h("div", { class: "bout-info" });
   const status = h("p", { class: "bout-status", role: "status", "aria-live": "polite" });
   clear(main).append(
     h("div", { class: "page-head" }, h("h1", {}, `Bout #${id}`), status),
     player.el, info,
-    h("p", { class: "muted small keys" }, "Keys: space play/pause · ← → one frame (shift: one second) · ↑ ↓ speed · Home/End"));
-  renderInfo(info, bout);
+    h("p", { class: "muted small keys" }, "Keys: space or K play/pause · ← → or , . one frame (shift: one second) · ↑ ↓ speed · Home/End · F full screen"));
+  renderInfo(info, bout, revealed, reveal);
 
   let live = null;
   let closed = false;
@@ -38,7 +41,9 @@ export async function render(main, params, query) {
       const t0 = performance.now();
       const replay = decodeReplay(bytes);
       player.el.dataset.decodeMs = (performance.now() - t0).toFixed(1);
-      player.setReplay(replay, { autoplay: query.get("autoplay") !== "0" });
+      const t = Number(query.get("t"));
+      player.setReplay(replay, { autoplay: query.get("autoplay") !== "0" && !(t > 0) });
+      if (t > 0) player.seekSeconds(t);
       status.textContent = "";
     } catch (e) {
       const why = e instanceof ApiError ? e.message : `${e.code ? e.code + ": " : ""}${e.message}`;
@@ -54,7 +59,7 @@ export async function render(main, params, query) {
       await sleep(1500);
       if (closed) return;
       try { bout = await api.bout(id); } catch { continue; }
-      renderInfo(info, bout);
+      renderInfo(info, bout, revealed, reveal);
       if (bout.status === "done") return loadStored();
       if (bout.status === "failed") { player.setMessage(`The bout failed: ${bout.error || "unknown error"}`); return; }
     }
@@ -66,8 +71,8 @@ export async function render(main, params, query) {
     player.setMessage(`The bout failed: ${bout.error || "unknown error"}`);
   } else {
     live = watchLive(`/api/bouts/${id}/live`, player, status, {
-      onBout: (msg) => { if (msg.bout) { bout = msg.bout; renderInfo(info, bout); } },
-      onResult: (msg) => { if (msg.bout) { bout = msg.bout; renderInfo(info, bout); } status.textContent = "Finished."; },
+      onBout: (msg) => { if (msg.bout) { bout = msg.bout; renderInfo(info, bout, revealed, reveal); } },
+      onResult: (msg) => { if (msg.bout) { bout = msg.bout; renderInfo(info, bout, revealed, reveal); } status.textContent = "Finished."; },
       onUnavailable: () => { if (!closed) waitThenLoad(); },
       // Closed before the end (a server restart, a network drop): wait for the stored result.
       onClose: () => { if (!closed && !(live.stream && live.stream.trailer)) waitThenLoad(); },
@@ -104,18 +109,21 @@ export function watchLive(path, player, status, hooks = {}) {
   return conn;
 }
 
-function renderInfo(box, b) {
+function renderInfo(box, b, revealed, reveal) {
   clear(box);
   const r = b.result;
+  const result = !r ? b.status + (b.live ? " (live)" : "")
+    : revealed ? h("strong", { class: "result" }, describeResult(b))
+    : h("button", { type: "button", class: "btn small secondary reveal", onclick: reveal }, "Reveal the result");
   box.append(h("dl", { class: "facts" },
     fact("Left", h("span", { class: "side left" }, h("a", { href: `/models/${b.left.id}` }, b.left.name)),
-      r && r.left && r.left.flipped ? turnNote(r.left) : null),
+      revealed && r && r.left && r.left.flipped ? turnNote(r.left) : null),
     fact("Right", h("span", { class: "side right" }, h("a", { href: `/models/${b.right.id}` }, b.right.name)),
-      r && r.right && r.right.flipped ? turnNote(r.right) : null),
-    fact("Result", r ? h("strong", { class: "result" }, describeResult(b)) : b.status + (b.live ? " (live)" : "")),
+      revealed && r && r.right && r.right.flipped ? turnNote(r.right) : null),
+    fact("Result", result),
     fact("Kind", `${b.kind}${b.match ? ` · match ${b.match}, leg ${b.leg}` : ""}`),
     fact("Rules", `${b.ruleset}, ${b.seconds} s`),
-    r && r.contact ? fact("First contact", `frame ${r.contact.frame} at x = ${r.contact.x.toFixed(1)}`) : null,
+    revealed && r && r.contact ? fact("First contact", `frame ${r.contact.frame} at x = ${r.contact.x.toFixed(1)}`) : null,
     b.finished ? fact("Finished", fmt.date(b.finished)) : null));
 }
 

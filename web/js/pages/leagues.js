@@ -15,6 +15,20 @@ const sideOf = (x) => {
   const id = pick(m, "id", "model_id", "model");
   return { id: typeof id === "object" ? id.id : id, name: pick(m, "name", "model_name") ?? (id ? `#${id}` : "?") };
 };
+const plural = (n, word) => `${n} ${n === 1 ? word : `${word}s`}`;
+// Dates with the reader's time zone spelled out, since a league's rounds are at fixed instants.
+const ZONE = (() => { try { return Intl.DateTimeFormat().resolvedOptions().timeZone || "local time"; } catch { return "local time"; } })();
+const zoned = (iso) => `${fmt.date(iso)} (${ZONE})`;
+/** 3600 -> "1 hour", 90 -> "1 min 30 s", 86400 -> "1 day". */
+export function spacing(seconds) {
+  const parts = [];
+  let s = Math.round(seconds);
+  for (const [n, one, many] of [[86400, "day", "days"], [3600, "hour", "hours"], [60, "min", "min"], [1, "s", "s"]]) {
+    const k = Math.floor(s / n);
+    if (k) { parts.push(`${k} ${k === 1 ? one : many}`); s -= k * n; }
+  }
+  return parts.join(" ") || "0 s";
+}
 const modelLink = (s) => (s && s.id ? h("a", { href: `/models/${s.id}` }, s.name) : (s ? s.name : "–"));
 
 function unavailable(main, e) {
@@ -34,8 +48,8 @@ export async function renderList(main) {
     const next = nextEvent(l);
     list.append(h("li", { class: "card league-card" },
       h("h2", {}, h("a", { href: `/leagues/${l.id}` }, l.name || `League #${l.id}`)),
-      h("p", { class: "muted" }, [l.status, l.ruleset, entries !== undefined ? `${entries} models` : null,
-        next ? `${next.label.toLowerCase()} ${fmt.date(next.at)}` : null].filter(Boolean).join(" · "))));
+      h("p", { class: "muted" }, [l.status, l.ruleset, entries !== undefined ? plural(entries, "model") : null,
+        next ? `${next.label.toLowerCase()} ${zoned(next.at)}` : null].filter(Boolean).join(" · "))));
   }
   clear(main).append(h("div", { class: "page-head" }, h("h1", {}, "Leagues")),
     createForm((l) => navigate(`/leagues/${l.id}`)),
@@ -73,10 +87,17 @@ export async function renderLeague(main, params) {
   const draw = (l) => {
     league = l;
     clear(head).append(h("h1", {}, l.name || `League #${id}`),
-      h("p", { class: "muted" }, [l.status, l.ruleset, l.seconds ? `${l.seconds} s bouts` : null,
+      h("p", { class: "muted league-meta" }, [l.status, l.ruleset, l.seconds ? `${l.seconds} s bouts` : null,
         l.rounds ? `round ${l.current_round || 0} of ${l.rounds}` : null,
         l.season && l.season > 1 ? `season ${l.season}` : null,
-        l.owner?.name ? `by ${l.owner.name}` : null].filter(Boolean).join(" · ")));
+        l.owner?.name ? `by ${l.owner.name}` : null].filter(Boolean).join(" · ")),
+      h("p", { class: "muted small league-shape" }, [
+        typeof l.entry_count === "number" || typeof l.max_entries === "number"
+          ? `${l.entry_count ?? asArray(l.entries).length} entered, at most ${l.max_entries ?? "–"}` : null,
+        l.recurrence ? (l.recurrence === "none" ? "one season, does not repeat" : `repeats ${l.recurrence}`) : null,
+        typeof l.round_interval === "number" ? `a round every ${spacing(l.round_interval)}` : null,
+        l.start_at ? `starts ${zoned(l.start_at)}` : null].filter(Boolean).join(" · ")),
+      winnerBanner(l)));
     renderStandings(standings, l);
     renderFixtures(fixtures, l);
     const key = `${l.status}:${l.entry_count}:${account.token ? 1 : 0}`;
@@ -135,7 +156,10 @@ function createForm(onCreated) {
   const name = h("input", { id: "league-name", required: true, maxlength: 64 });
   const start = h("input", { id: "league-start", type: "datetime-local", required: true, value: inStr(new Date(Date.now() + 3600e3)) });
   const seconds = h("input", { id: "league-seconds", type: "number", min: 1, max: 300, value: 60 });
-  const interval = h("input", { id: "league-interval", type: "number", min: 0, max: 604800, value: 3600 });
+  // Round spacing in a number and a unit (sent as seconds).
+  const interval = h("input", { id: "league-interval", type: "number", min: 0, step: "any", value: 1, inputmode: "decimal" });
+  const unit = h("select", { id: "league-interval-unit", "aria-label": "Unit of the round spacing" },
+    [[60, "minutes"], [3600, "hours", true], [86400, "days"]].map(([v, t, sel]) => h("option", { value: v, selected: !!sel }, t)));
   const size = h("input", { id: "league-size", type: "number", min: 2, max: 64, value: 16 });
   const ruleset = h("select", { id: "league-ruleset" }, h("option", { value: "" }, "server default"), h("option", { value: "arena" }, "arena"), h("option", { value: "classic" }, "classic"));
   const recurrence = h("select", { id: "league-recurrence" }, ["none", "daily", "weekly"].map((r) => h("option", { value: r }, r)));
@@ -145,15 +169,15 @@ function createForm(onCreated) {
     e.preventDefault();
     msg.textContent = "";
     const body = { name: name.value.trim(), start_at: new Date(start.value).toISOString(), seconds: Number(seconds.value),
-      round_interval: Number(interval.value), max_entries: Number(size.value), recurrence: recurrence.value };
+      round_interval: Math.round(Number(interval.value) * Number(unit.value)), max_entries: Number(size.value), recurrence: recurrence.value };
     if (ruleset.value) body.ruleset = ruleset.value;
     try {
       const l = await request("/api/leagues", { json: body, auth: true });
       onCreated(l);
     } catch (err) { msg.textContent = `${err.message}${err.where ? ` (${err.where})` : ""}`; }
   } },
-    field("league-name", "Name", name), field("league-start", "Starts", start),
-    field("league-seconds", "Bout seconds", seconds), field("league-interval", "Seconds between rounds", interval),
+    field("league-name", "Name", name), field("league-start", `Starts (${ZONE})`, start),
+    field("league-seconds", "Bout seconds", seconds), h("div", { class: "field" }, h("label", { for: "league-interval" }, "Time between rounds"), h("div", { class: "inline-pair" }, interval, unit)),
     field("league-size", "Most entries", size), field("league-ruleset", "Rules", ruleset),
     field("league-recurrence", "Repeats", recurrence),
     h("button", { type: "submit", class: "btn" }, "Create"), msg));
@@ -173,7 +197,7 @@ function renderStandings(box, l) {
       h("th", { scope: "col", class: "num" }, "W"), h("th", { scope: "col", class: "num" }, "D"), h("th", { scope: "col", class: "num" }, "L"),
       h("th", { scope: "col", class: "num hide-narrow" }, h("abbr", { title: "score difference" }, "+/−")),
       h("th", { scope: "col", class: "num" }, h("abbr", { title: "points" }, "Pts")))),
-    h("tbody", {}, rows.map((r, i) => h("tr", {},
+    h("tbody", {}, rows.map((r, i) => h("tr", { class: l.status === "done" && i === 0 ? "winner" : null },
       h("td", { class: "num" }, pick(r, "rank", "position") ?? i + 1),
       h("td", {}, modelLink(sideOf(r))),
       h("td", { class: "num" }, num(r, "played", "matches", "games")),
@@ -209,7 +233,7 @@ function renderFixtures(box, l) {
     box.append(h("div", { class: "round", dataset: { status: r.status || "" } },
       h("h3", {}, `Round ${r.round}`,
         r.status ? h("span", { class: `round-status ${r.status}` }, r.status) : null,
-        r.due ? h("span", { class: "muted small" }, ` ${fmt.date(r.due)}`) : null),
+        r.due ? h("span", { class: "muted small" }, ` ${zoned(r.due)}`) : null),
       r.fixtures.length ? h("ul", { class: "fixture-list" }, r.fixtures.map(fixtureItem)) : h("p", { class: "muted small" }, "No fixtures (a bye).")));
   }
 }
@@ -237,4 +261,13 @@ function fixtureItem(f) {
     boutIds.map((bid, i) => h("a", { class: `btn small ${status === "running" || status === "queued" ? "" : "secondary"}`, href: `/bouts/${bid}`,
       "aria-label": `Watch ${left?.name ?? ""} vs ${right?.name ?? ""}` },
       status === "running" || status === "queued" ? "Watch live" : boutIds.length > 1 ? `Leg ${i + 1}` : "Watch")));
+}
+
+/** A finished league names its winner (the top of the standings) above everything else. */
+function winnerBanner(l) {
+  if (l.status !== "done") return null;
+  let rows = asArray(l.standings, "rows", "table");
+  if (!rows.length) return null;
+  const w = sideOf(rows[0]);
+  return w ? h("p", { class: "league-winner" }, "🏆 Winner: ", modelLink(w)) : null;
 }

@@ -35,7 +35,7 @@ export async function render(main) {
     const text = await file.text();
     result.append(h("p", { class: "muted" }, `Uploading ${file.name} (${fmt.int(file.size)} bytes)…`));
     try {
-      const model = await api.upload(text, nameInput.value.trim() || undefined);
+      const model = await api.upload(text, nameInput.value.trim() || fallbackName(text, file.name));
       stopPoll = showModel(result, model, text);
     } catch (e) {
       clear(result);
@@ -66,11 +66,23 @@ export async function render(main) {
   return () => { if (stopPoll) stopPoll(); };
 }
 
+/**
+ * The ladder name of a file whose model has none: the file's name without ".xml", as the CLI
+ * does; undefined (the server's choice) when the model is named or the file cannot be read.
+ */
+export function fallbackName(xml, fileName) {
+  try { if (parseModelXml(xml).name.trim()) return undefined; } catch { return undefined; }
+  const base = (fileName || "").replace(/^.*[\\/]/, "").replace(/\.xml$/i, "").trim();
+  return base ? base.slice(0, 64) : undefined;
+}
+
 function errorBox(title, message, where, extra) {
+  // A message that already names the place ("line 1: ...") does not get it a second time.
+  const sayWhere = where && !message.includes(where);
   return h("div", { class: "error-box", role: "alert" },
     h("h2", {}, title),
     h("p", { class: "error-message" }, message),
-    where ? h("p", { class: "error-where" }, "Where: ", h("code", {}, where)) : null,
+    sayWhere ? h("p", { class: "error-where" }, "Where: ", h("code", {}, where)) : null,
     extra || null);
 }
 

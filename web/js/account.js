@@ -18,7 +18,7 @@ export function accountBox(onChange = () => {}) {
       box.append(
         h("h2", { id: "account-title" }, "Account"),
         h("p", {}, "Signed in as ", h("strong", { class: "account-name" }, account.name || "(token)"), ". ",
-          "Your token is kept in this browser."),
+          "Your token is kept in this browser. ", h("a", { href: `/owner?name=${encodeURIComponent(account.name || "")}`, class: "my-models" }, "My models"), "."),
         fresh ? h("div", { class: "token-once", role: "status" },
           h("p", {}, h("strong", {}, "Your token, shown this once: "), "keep it somewhere safe to sign in from another browser."),
           h("p", { class: "token-row" }, h("code", { class: "token-value" }, fresh), copy)) : null,

@@ -54,7 +54,7 @@ export async function request(path, opts = {}) {
 }
 
 export const api = {
-  ladder: (offset = 0, limit = 50) => request(`/api/ladder?offset=${offset}&limit=${limit}`),
+  ladder: (offset = 0, limit = 50, q = "") => request(`/api/ladder?offset=${offset}&limit=${limit}${q ? `&q=${encodeURIComponent(q)}` : ""}`),
   matrix: (top = 16) => request(`/api/ladder/matrix?top=${top}`),
   model: (id) => request(`/api/models/${id}`),
   facts: (id) => request(`/api/models/${id}/facts`),

@@ -8,6 +8,8 @@ import * as bout from "./pages/bout.js";
 import * as tv from "./pages/tv.js";
 import * as leagues from "./pages/leagues.js";
 import * as build from "./pages/build.js";
+import * as about from "./pages/about.js";
+import * as owner from "./pages/owner.js";
 
 const routes = [
   [/^\/$/, ladder, "ladder"],
@@ -15,6 +17,8 @@ const routes = [
   [/^\/upload$/, upload, "upload"],
   [/^\/bouts\/(?<id>\d+)$/, bout, "bout"],
   [/^\/build$/, build, "build"],
+  [/^\/about$/, about, "about"],
+  [/^\/owner$/, owner, "owner"],
   [/^\/tv$/, tv, "tv"],
   [/^\/leagues$/, { render: leagues.renderList }, "leagues"],
   [/^\/leagues\/(?<id>\d+)$/, { render: leagues.renderLeague }, "leagues-league"],

@@ -123,7 +123,8 @@ export class Player {
     if (!isFinite(x0) || this.opts.tv) { this.stage.style.aspectRatio = ""; return; }
     const viewW = Math.max(MIN_VIEW, (x1 - x0) * 1.2);
     const viewH = Math.max(40, y1 * 1.35) / 0.84;
-    this.stage.style.aspectRatio = String(Math.max(1.6, Math.min(3.2, viewW / viewH)).toFixed(3));
+    const narrow = this.stage.clientWidth > 0 && this.stage.clientWidth < 560;   // a phone: keep some height
+    this.stage.style.aspectRatio = String(Math.max(narrow ? 1.2 : 1.6, Math.min(narrow ? 2 : 3.2, viewW / viewH)).toFixed(3));
   }
 
   /** Ticks on the seek bar: every keyframe, and the first contact once the trailer tells it. */

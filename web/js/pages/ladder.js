@@ -5,6 +5,7 @@
 
 import { h, clear, fmt, poller } from "../util.js";
 import { api } from "../api.js";
+import { navigate } from "../router.js";
 import { thumbnail } from "../draw.js";
 import { matrixChart } from "../charts.js";
 
@@ -14,7 +15,15 @@ const TOPS = [8, 16, 32];
 
 export async function render(main, params, query) {
   const offset = Math.max(0, Number(query.get("offset")) || 0);
+  const q = (query.get("q") || "").trim();
   document.title = "Ladder · SodaSumo";
+  const search = h("input", { id: "ladder-q", name: "q", type: "search", value: q, placeholder: "model or owner", autocomplete: "off" });
+  const searchForm = h("form", { class: "inline-form ladder-search", role: "search", onsubmit: (e) => {
+    e.preventDefault();
+    const v = search.value.trim();
+    navigate(v ? `/?q=${encodeURIComponent(v)}` : "/");
+  } }, h("label", { for: "ladder-q" }, "Search"), search, h("button", { type: "submit", class: "btn small secondary" }, "Find"),
+    q ? h("a", { href: "/", class: "small" }, "show all") : null);
   const status = h("p", { class: "muted small", role: "status", "aria-live": "polite" });
   const tbody = h("tbody");
   const pager = h("nav", { class: "pager", "aria-label": "Ladder pages" });
@@ -40,8 +49,10 @@ export async function render(main, params, query) {
       h("span", { class: "key cell-loss" }), "loss ", h("span", { class: "key cell-none" }), "not played ",
       h("span", { class: "key cell-upset" }), "upset"));
   clear(main).append(
+    welcome(),
     h("div", { class: "page-head" }, h("h1", {}, "Ladder"), status),
     progress,
+    searchForm,
     h("div", { class: "table-wrap" }, table),
     pager,
     matrixSection);
@@ -70,19 +81,19 @@ export async function render(main, params, query) {
   const load = async () => {
     let page = null;
     const pre = window.sodaLadderPrefetch;
-    if (pre && pre.offset === offset) { window.sodaLadderPrefetch = null; page = await pre.page; }
-    if (!page) page = await api.ladder(offset, PAGE);
+    if (pre && pre.offset === offset && !q) { window.sodaLadderPrefetch = null; page = await pre.page; }
+    if (!page) page = await api.ladder(offset, PAGE, q);
     showProgress(progress, page.progress);
     if (page.generation === generation) return;
     generation = page.generation;
     drawMatrix(true);
     fill(tbody, page.ladder || []);
     if (!performance.getEntriesByName("ladder-rows").length) performance.mark("ladder-rows");
-    pages(pager, offset, page.total ?? 0);
-    status.textContent = page.total ? `${fmt.int(page.total)} models · updated ${new Date().toLocaleTimeString("en-GB")}` : "";
+    pages(pager, offset, page.total ?? 0, q);
+    status.textContent = page.total ? `${fmt.int(page.total)} ${page.total === 1 ? "model" : "models"}${q ? ` matching “${q}”` : ""} · updated ${new Date().toLocaleTimeString("en-GB")}` : "";
     if (!(page.ladder || []).length) {
       tbody.append(h("tr", {}, h("td", { colspan: 5, class: "empty" },
-        offset ? "No models on this page." : ["No models on the ladder yet. ", h("a", { href: "/upload" }, "Upload one"), "."])));
+        q ? `No model or owner matches “${q}”.` : offset ? "No models on this page." : ["No models on the ladder yet. ", h("a", { href: "/upload" }, "Upload one"), "."])));
     }
   };
   try { await load(); } catch (e) { status.textContent = `Could not load the ladder: ${e.message}`; }
@@ -132,12 +143,26 @@ function fill(tbody, entries) {
   }
 }
 
-function pages(nav, offset, total) {
+function pages(nav, offset, total, q) {
   clear(nav);
   if (total <= PAGE) return;
   const prev = Math.max(0, offset - PAGE), next = offset + PAGE;
+  const at = (o) => `/?${q ? `q=${encodeURIComponent(q)}&` : ""}offset=${o}`;
   nav.append(
-    offset > 0 ? h("a", { href: `/?offset=${prev}`, class: "btn secondary", rel: "prev" }, "← Previous") : h("span"),
+    offset > 0 ? h("a", { href: at(prev), class: "btn secondary", rel: "prev" }, "← Previous") : h("span"),
     h("span", { class: "muted" }, `${offset + 1}–${Math.min(total, offset + PAGE)} of ${fmt.int(total)}`),
-    next < total ? h("a", { href: `/?offset=${next}`, class: "btn secondary", rel: "next" }, "Next →") : h("span"));
+    next < total ? h("a", { href: at(next), class: "btn secondary", rel: "next" }, "Next →") : h("span"));
+}
+
+/** A few lines for a first visit: what the site is and where to start. */
+function welcome() {
+  return h("section", { class: "card welcome", "aria-label": "Welcome" },
+    h("p", {}, h("strong", {}, "Sumo for SodaConstructor creatures. "),
+      "Two mass-and-spring creatures push each other across the floor; whoever moves the meeting point wins. ",
+      "Every model meets every other, on both sides, and the ladder ranks them."),
+    h("p", { class: "welcome-links" },
+      h("a", { href: "/build", class: "btn small" }, "Build a creature"),
+      h("a", { href: "/upload", class: "btn small secondary" }, "Upload a file"),
+      h("a", { href: "/tv", class: "btn small secondary" }, "Watch TV"),
+      h("a", { href: "/about" }, "How scoring and ratings work")));
 }

@@ -24,13 +24,34 @@ export async function render(main, params) {
   const comment = h("p", { class: "comment" });
   const chart = h("div", { class: "chart" });
   const bouts = h("div", { class: "table-wrap" });
+  const boutPager = h("nav", { class: "pager bout-pager", "aria-label": "Bout pages" });
+  // Bouts a page at a time, newest first. GET /api/bouts takes `limit` (at most 200) but not
+  // `offset` (the server ignores it), so a page is the tail of the first offset + PAGE.
+  let boutOffset = 0;
+  const loadBouts = async () => {
+    const want = Math.min(BOUTS_MAX, boutOffset + BOUTS_PAGE);
+    const page = await api.bouts({ model: id, limit: want });
+    const all = page.bouts || [];
+    const shown = all.slice(boutOffset, boutOffset + BOUTS_PAGE);
+    renderBouts(bouts, shown, id);
+    clear(boutPager);
+    const more = all.length === want && want < BOUTS_MAX;
+    if (boutOffset === 0 && !more) return;
+    boutPager.append(
+      boutOffset > 0 ? h("button", { type: "button", class: "btn secondary small", rel: "prev", onclick: () => { boutOffset = Math.max(0, boutOffset - BOUTS_PAGE); loadBouts(); } }, "← Newer") : h("span"),
+      h("span", { class: "muted small bout-range" }, `${shown.length ? boutOffset + 1 : 0}–${boutOffset + shown.length}`),
+      more ? h("button", { type: "button", class: "btn secondary small", rel: "next", onclick: () => { boutOffset += BOUTS_PAGE; loadBouts(); } }, "Older →") : h("span"));
+  };
+
   const factsBox = h("div");
   const bestBox = h("div", { class: "best-worst" });
   // Node.append would print a left-out section (null) as "null".
   clear(main).append(...[
     h("div", { class: "page-head" },
       h("h1", {}, model.name, model.retired ? h("span", { class: "badge" }, "retired") : null),
-      h("p", { class: "muted" }, `#${model.id} by ${model.owner?.name ?? "?"} · uploaded ${fmt.date(model.created)}`)),
+      h("p", { class: "muted" }, `#${model.id} by `,
+        model.owner?.name ? h("a", { href: `/owner?name=${encodeURIComponent(model.owner.name)}`, class: "owner-link" }, model.owner.name) : "?",
+        ` · uploaded ${fmt.date(model.created)}`)),
     h("div", { class: "model-grid" },
       h("section", { class: "card drawing", "aria-label": "Drawing" },
         h("div", { class: "canvas-box" }, canvas),
@@ -38,7 +59,10 @@ export async function render(main, params) {
           h("span", { class: "key mass" }), "masses ", h("span", { class: "key spring" }), "springs ",
           h("span", { class: "key muscle" }), "muscles"),
         comment,
-        h("a", { class: "btn secondary", href: `/api/models/${id}/xml`, download: `${safeName(model.name)}.xml` }, "Download XML")),
+        h("p", { class: "model-actions" },
+          h("a", { class: "btn secondary", href: `/api/models/${id}/xml`, download: `${safeName(model.name)}.xml` }, "Download XML"),
+          h("a", { class: "btn secondary remix-link", href: `/build?remix=${id}` }, "Remix in the editor")),
+        familyBox(model)),
       h("section", { class: "card", "aria-labelledby": "stats-title" },
         h("h2", { id: "stats-title" }, "Rating"),
         h("p", { class: "big-rating" }, fmt.rating(facts?.model?.rating ?? model.rating), " ",
@@ -54,13 +78,14 @@ export async function render(main, params) {
         h("abbr", { title: "the rating fit's expected score for this model: win 1, draw 0.5, loss 0" }, "Expected"), " is what the rating fit predicts, ",
         h("abbr", { title: "the actual score (1, 0.5, 0) minus the expected one" }, "surprise"), " how far the result was from it."),
       factsBox) : null,
-    h("section", { class: "card", "aria-labelledby": "bouts-title" }, h("h2", { id: "bouts-title" }, "Recent bouts"), bouts),
+    h("section", { class: "card", "aria-labelledby": "bouts-title" }, h("h2", { id: "bouts-title" }, "Bouts"), bouts, boutPager),
     challengeSection(model)].filter(Boolean));
 
   const counts = [["Masses", model.masses], ["Springs", model.springs], ["Muscles", model.muscles]];
   fillParams(paramsList, counts, null);
   renderChart(chart, model, facts);
   renderBouts(bouts, model.recent_bouts || [], id);
+  loadBouts().catch(() => {});
   if (facts) { renderFacts(factsBox, facts); renderBestWorst(bestBox, facts); }
 
   let parsed = null;
@@ -92,7 +117,7 @@ export async function render(main, params) {
   const stop = poller(async () => {
     const [fresh, freshFacts] = await Promise.all([api.model(id), facts ? loadFacts(id) : null]);
     latest = fresh;
-    renderBouts(bouts, fresh.recent_bouts || [], id);
+    await loadBouts();
     if (freshFacts && JSON.stringify(freshFacts) !== JSON.stringify(latestFacts)) {
       latestFacts = freshFacts;
       renderFacts(factsBox, freshFacts);
@@ -101,6 +126,21 @@ export async function render(main, params) {
     renderChart(chart, fresh, latestFacts);
   }, 10000);
   return () => { ro.disconnect(); stop(); };
+}
+
+const BOUTS_PAGE = 10;
+const BOUTS_MAX = 200;   // the API's largest page
+
+/** The remix family (GET /api/models/{id} `family`): its parent and its remixes. */
+function familyBox(model) {
+  const f = model.family;
+  if (!f || (!f.parent && !(f.children || []).length)) return null;
+  const link = (m) => h("a", { href: `/models/${m.id}` }, m.name || `#${m.id}`);
+  return h("div", { class: "family" },
+    h("h3", {}, "Family"),
+    f.parent ? h("p", { class: "family-parent" }, "A remix of ", link(f.parent), ".") : null,
+    (f.children || []).length ? h("p", { class: "family-children" }, `${f.children.length === 1 ? "Remix" : "Remixes"}: `,
+      f.children.map((c, i) => [i ? ", " : "", link(c)])) : null);
 }
 
 function safeName(name) { return (name || "model").replace(/[^A-Za-z0-9_.-]+/g, "_"); }

@@ -1,6 +1,9 @@
-// The TV: /api/tv full screen in the player, one bout after another.
+// The TV: /api/tv full screen in the player, one bout after another, with both sides' ratings
+// (GET /api/models/{id}) and what is up next: the oldest queued bouts of GET /api/bouts (there is
+// no TV schedule in the API, so this is what the workers will play next, not a promise of the TV).
 
-import { h, clear } from "../util.js";
+import { h, clear, fmt, poller } from "../util.js";
+import { api } from "../api.js";
 import { Player } from "../player.js";
 import { watchLive } from "./bout.js";
 
@@ -13,7 +16,8 @@ export async function render(main) {
     if (document.fullscreenElement) document.exitFullscreen(); else wrap.requestFullscreen?.().catch(() => {});
   } }, "Full screen");
   const bar = h("div", { class: "tv-bar" }, h("a", { href: "/", class: "tv-home" }, "SodaSumo TV"), title, status, fsBtn);
-  const wrap = h("div", { class: "tv-wrap" }, bar, player.el);
+  const next = h("div", { class: "tv-next", "aria-live": "off" });
+  const wrap = h("div", { class: "tv-wrap" }, bar, player.el, next);
   clear(main).append(wrap);
   player.setMessage("Tuning in…");
   let conn = null, closed = false, retry = null;
@@ -22,14 +26,28 @@ export async function render(main) {
       onBout: (msg) => {
         const b = msg.bout;
         if (!b) return;
+        const left = h("span", { class: "tv-rating left" }), right = h("span", { class: "tv-rating right" });
         clear(title).append(h("a", { href: `/bouts/${b.id}` }, `#${b.id}`), ` ${b.kind}: `,
-          h("span", { class: "side left" }, b.left?.name), " vs ", h("span", { class: "side right" }, b.right?.name));
+          h("span", { class: "side left" }, b.left?.name), left, " vs ", h("span", { class: "side right" }, b.right?.name), right);
+        for (const [side, el] of [[b.left, left], [b.right, right]]) {
+          if (side && side.id) api.model(side.id).then((m) => { el.textContent = ` ${fmt.rating(m.rating)} ${fmt.dev(m.uncertainty ?? m.deviation)}`; }).catch(() => {});
+        }
+        showNext();
       },
       onUnavailable: () => { player.setMessage("The TV channel is not available on this server."); schedule(10000); },
       onClose: () => schedule(2000),
     });
   };
   const schedule = (ms) => { if (!closed) retry = setTimeout(connect, ms); };
+  const showNext = async () => {
+    const page = await api.bouts({ limit: 100 });
+    const queued = (page.bouts || []).filter((b) => b.status === "queued").sort((p, q) => p.id - q.id).slice(0, 3);
+    clear(next).append(h("span", { class: "tv-next-label" }, "Up next: "),
+      queued.length ? queued.map((b, i) => [i ? " · " : "", h("a", { href: `/bouts/${b.id}` }, `${b.left?.name} vs ${b.right?.name}`)])
+        : h("span", { class: "muted" }, "whatever the ladder plays next"));
+  };
   connect();
-  return () => { closed = true; clearTimeout(retry); if (conn) conn.close(); player.destroy(); };
+  showNext().catch(() => {});
+  const stopNext = poller(showNext, 5000);
+  return () => { closed = true; stopNext(); clearTimeout(retry); if (conn) conn.close(); player.destroy(); };
 }

@@ -374,12 +374,12 @@ TEST_F(ApiTest, TheWebRootServesThePageAndNothingElseOfTheFolder) {
   // A web root laid out like web/: the page's files beside its tests and
   // packages, which must not be served.
   const auto root = dir.path() / "web";
-  for (const char* sub : {"css", "js/pages", "test", "node_modules/ws"}) {
+  for (const char* sub : {"css", "js/pages", "templates", "test", "node_modules/ws"}) {
     std::filesystem::create_directories(root / sub);
   }
   const std::vector<std::pair<const char*, const char*>> files{
       {"index.html", "<!doctype html><title>shell</title>"}, {"css/app.css", "body{}"},
-      {"js/pages/tv.js", "export {};"}, {"test/e2e.test.mjs", "secret"},
+      {"js/pages/tv.js", "export {};"}, {"templates/tripod.xml", "<object/>"}, {"test/e2e.test.mjs", "secret"},
       {"node_modules/ws/package.json", "{}"}, {"package.json", "{}"}};
   for (const auto& [name, text] : files) {
     std::ofstream(root / name) << text;
@@ -392,6 +392,9 @@ TEST_F(ApiTest, TheWebRootServesThePageAndNothingElseOfTheFolder) {
   EXPECT_EQ(http_get(port, "/").body, "<!doctype html><title>shell</title>");
   EXPECT_EQ(http_get(port, "/css/app.css").body, "body{}");
   EXPECT_EQ(http_get(port, "/js/pages/tv.js").body, "export {};");
+  const auto tpl = http_get(port, "/templates/tripod.xml");  // the editor's starting models
+  EXPECT_EQ(tpl.body, "<object/>");
+  EXPECT_EQ(tpl.header("content-type"), "application/xml");
   const auto route = http_get(port, "/models/3");  // a client-side route gets the shell
   EXPECT_EQ(route.status, 200u);
   EXPECT_EQ(route.body, "<!doctype html><title>shell</title>");

@@ -45,11 +45,12 @@ void api::get_metrics(const request& req, const route_match&, responder respond)
 
 namespace {
 
-// What the page loads: its shell and icon, css/ and js/. The web root also
-// holds the client's tests, benchmarks and node_modules, which stay private.
+// What the page loads: its shell and icon, css/, js/ and the editor's model
+// templates. The web root also holds the client's tests, benchmarks and
+// node_modules, which stay private.
 bool is_page_file(std::string_view path) {
   return path == "/index.html" || path == "/favicon.svg" || path.starts_with("/css/") ||
-         path.starts_with("/js/");
+         path.starts_with("/js/") || path.starts_with("/templates/");
 }
 
 }  // namespace

@@ -426,11 +426,10 @@ export async function render(main, params, query) {
     clear(uploadMsg);
     if (!account.token) { uploadMsg.append(h("p", { class: "form-error" }, "Register below first: uploads need an account.")); return; }
     const name = nameInput.value.trim() || doc.world.name || "";
-    const qs = new URLSearchParams();
-    if (name) qs.set("name", name);
-    if (parent) qs.set("parent", parent.id);
+    // encodeURIComponent, not URLSearchParams: the server reads "+" as a plus, not a space.
+    const qs = [name ? `name=${encodeURIComponent(name)}` : null, parent ? `parent=${parent.id}` : null].filter(Boolean).join("&");
     try {
-      const m = await request(`/api/models${qs.size ? `?${qs}` : ""}`, { method: "POST", body: doc.toXml().xml, type: "application/xml", auth: true });
+      const m = await request(`/api/models${qs ? `?${qs}` : ""}`, { method: "POST", body: doc.toXml().xml, type: "application/xml", auth: true });
       uploadMsg.append(h("p", { class: "success-text" }, "Uploaded: ", h("a", { href: `/models/${m.id}`, class: "new-model-link" }, m.name), ` (#${m.id}). Its placement matches start now.`));
     } catch (e) {
       uploadMsg.append(h("p", { class: "form-error" }, errorText(e),

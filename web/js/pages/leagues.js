@@ -86,7 +86,7 @@ export async function renderLeague(main, params) {
     h("section", { class: "card", "aria-labelledby": "fixtures-title" }, h("h2", { id: "fixtures-title" }, "Fixtures and results"), fixtures));
   const draw = (l) => {
     league = l;
-    clear(head).append(h("h1", {}, l.name || `League #${id}`),
+    clear(head).append(...[h("h1", {}, l.name || `League #${id}`),
       h("p", { class: "muted league-meta" }, [l.status, l.ruleset, l.seconds ? `${l.seconds} s bouts` : null,
         l.rounds ? `round ${l.current_round || 0} of ${l.rounds}` : null,
         l.season && l.season > 1 ? `season ${l.season}` : null,
@@ -97,7 +97,7 @@ export async function renderLeague(main, params) {
         l.recurrence ? (l.recurrence === "none" ? "one season, does not repeat" : `repeats ${l.recurrence}`) : null,
         typeof l.round_interval === "number" ? `a round every ${spacing(l.round_interval)}` : null,
         l.start_at ? `starts ${zoned(l.start_at)}` : null].filter(Boolean).join(" · ")),
-      winnerBanner(l)));
+      winnerBanner(l)].filter(Boolean));
     renderStandings(standings, l);
     renderFixtures(fixtures, l);
     const key = `${l.status}:${l.entry_count}:${account.token ? 1 : 0}`;

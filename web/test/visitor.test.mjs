@@ -110,8 +110,14 @@ describe("visitor fixes and player controls", { concurrency: false }, () => {
     await screenshot(page, "player-controls");
   });
 
-  test("the bout canvas is framed to the creatures, not the sky", { timeout: 30000 }, async () => {
-    const b = await doneBout();
+  test("the bout canvas is framed to the creatures, not the sky", { timeout: 60000 }, async () => {
+    // The two smallest creatures: the old fixed 2:1 stage showed them under half a canvas of sky.
+    const ladder = (await api.get("/api/ladder?limit=200")).json.ladder;
+    const id = (n) => ladder.find((e) => e.model.name === n).model.id;
+    const token = await register(server.url, `cam_${Date.now() % 100000}`);
+    const posted = await client(server.url, token).post("/api/bouts", { left: id("pocket_tripod"), right: id("tumbling_cube"), seconds: 3 });
+    assert.equal(posted.status, 202, posted.text);
+    const b = await waitFor(async () => { const x = (await api.get(`/api/bouts/${posted.json.id}`)).json; return x.status === "done" ? x : null; }, { what: "the bout" });
     await page.goto(`${server.url}/bouts/${b.id}?autoplay=0`);
     await page.waitForFunction(() => /^0 \//.test(document.querySelector(".frame-counter")?.textContent || ""));
     await page.waitForTimeout(200);
@@ -128,7 +134,7 @@ describe("visitor fixes and player controls", { concurrency: false }, () => {
       }
       return 1;
     });
-    assert.ok(sky < 0.45, `at most 45 % sky above the creatures (${(sky * 100).toFixed(0)} %)`);
+    assert.ok(sky < 0.3, `at most 30 % sky above the creatures (${(sky * 100).toFixed(0)} %)`);
   });
 
   test("TV shows both ratings and what is up next", { timeout: 90000 }, async () => {

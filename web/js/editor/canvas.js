@@ -292,7 +292,11 @@ export class EditorCanvas {
     this.raf = 0;
     if (this.destroyed) return;
     if (this.bench && this.bench.on) this.bench.ts.push(ts);
-    if (this.dirty) { this.dirty = false; this.draw(); }
+    if (this.dirty) {
+      this.dirty = false;
+      if (this.bench && this.bench.on) { const t0 = performance.now(); this.draw(); this.bench.draw.push(performance.now() - t0); }
+      else this.draw();
+    }
     if (this.bench && this.bench.on) this.kick();   // keep sampling the frame clock
   }
 
@@ -341,6 +345,14 @@ export class EditorCanvas {
       for (const l of this.selLinks) { ctx.moveTo(ox + l.a.x * s, oy - l.a.y * s); ctx.lineTo(ox + l.b.x * s, oy - l.b.y * s); }
       ctx.stroke();
     }
+    // Selected masses get a halo filled under them (a stroked ring per mass costs several times
+    // more to rasterize, which shows when all 400 are selected and dragged).
+    if (this.selMasses.size) {
+      ctx.fillStyle = "#5b93e8";
+      ctx.beginPath();
+      for (const m of this.selMasses) { const X = ox + m.x * s, Y = oy - m.y * s; ctx.moveTo(X + MASS_R + 3, Y); ctx.arc(X, Y, MASS_R + 3, 0, 6.2832); }
+      ctx.fill();
+    }
     ctx.fillStyle = "#111827";
     ctx.beginPath();
     for (let i = 0; i < masses.length; i++) {
@@ -351,12 +363,6 @@ export class EditorCanvas {
     if (this.doc.nodes.length) {
       ctx.fillStyle = "#6b7280";
       for (const n of this.doc.nodes) ctx.fillRect(ox + n.x * s - 4, oy - n.y * s - 4, 8, 8);
-    }
-    if (this.selMasses.size) {
-      ctx.strokeStyle = "#1c64d6"; ctx.lineWidth = 2.5;
-      ctx.beginPath();
-      for (const m of this.selMasses) { const X = ox + m.x * s, Y = oy - m.y * s; ctx.moveTo(X + MASS_R + 3, Y); ctx.arc(X, Y, MASS_R + 3, 0, 6.2832); }
-      ctx.stroke();
     }
     if (this.fault) {
       ctx.strokeStyle = "#dc2626"; ctx.lineWidth = 3; ctx.setLineDash([5, 3]);

@@ -140,7 +140,7 @@ export async function render(main, params, query) {
       h("section", { class: "card", "aria-labelledby": "sel-title" }, h("h2", { id: "sel-title" }, "Selection"), selBox),
       h("section", { class: "card", "aria-labelledby": "check-title" }, h("h2", { id: "check-title" }, "Server check"), validBox),
       h("section", { class: "card", "aria-labelledby": "world-title" },
-        h("details", { open: true }, h("summary", { id: "world-title" }, "World"), worldBox))));
+        h("details", { open: window.matchMedia("(min-width: 761px)").matches }, h("summary", { id: "world-title" }, "World"), worldBox))));
 
   clear(main).append(
     h("div", { class: "page-head" }, h("h1", {}, "Build a creature"),
@@ -464,6 +464,15 @@ export async function render(main, params, query) {
   const onKeyUp = (e) => { if (e.key === " ") editor.spaceHeld = false; };
   document.addEventListener("keydown", onKey);
   document.addEventListener("keyup", onKeyUp);
+
+  // "Try against" lists the top of the ladder at once; the search finds any other model.
+  api.ladder(0, 50).then((page) => {
+    for (const e of page.ladder || []) {
+      if (![...opponentSelect.options].some((o) => o.value === String(e.model.id))) {
+        opponentSelect.append(h("option", { value: e.model.id }, `${e.model.name} (${fmt.rating(e.rating)})`));
+      }
+    }
+  }).catch(() => {});
 
   // ?remix=ID and ?template=NAME start there (the model page's "Remix" link uses the first).
   if (query.get("remix")) {

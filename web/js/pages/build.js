@@ -397,7 +397,7 @@ export async function render(main, params, query) {
       }
       const bytes = await res.arrayBuffer();
       const replay = decodeReplay(bytes);
-      if (!player) { player = new Player(); playerBox.append(player.el); }
+      if (!player) { player = new Player({ scopedKeys: true }); playerBox.append(player.el); }
       player.onFirstDraw = () => { player.el.dataset.firstFrameMs = (performance.now() - t0).toFixed(1); player.onFirstDraw = null; };
       player.setReplay(replay, { autoplay: true });
       const dist = Number(res.headers.get("X-Soda-Distance"));

@@ -103,7 +103,10 @@ describe("web client in Chromium", { concurrency: false }, () => {
     await page.waitForSelector(".error-box");
     assert.equal(await page.textContent(".error-message"), direct.json.error.message);
     assert.match(direct.json.error.message, /Mass#999/);
-    if (direct.json.error.where) assert.equal(await page.textContent(".error-where code"), direct.json.error.where);
+    // The place is said once: in the message when the server put it there, else on its own line.
+    const where = direct.json.error.where;
+    if (where && direct.json.error.message.includes(where)) assert.equal(await page.$(".error-where"), null);
+    else if (where) assert.equal(await page.textContent(".error-where code"), where);
     await screenshot(page, "upload-error");
     await page.setViewportSize(PHONE);
     assert.ok(await overflowX(page) <= 0);

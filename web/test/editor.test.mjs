@@ -277,9 +277,11 @@ describe("the editor in Chromium", { concurrency: false }, () => {
     await page.waitForFunction(() => window.sodaEditor.doc.masses.length === 3);
     await page.evaluate(() => window.sodaEditor.validate());
     await page.waitForSelector(".validate-box .invalid");
-    assert.match(await page.textContent(".validate-box .where"), /Muscle#2/);
+    assert.match(await page.getAttribute(".validate-box .invalid", "data-where"), /Muscle#2/);
+    const said = await page.textContent(".validate-box");
+    assert.equal(said.split("Muscle#2").length - 1, 1, `the place is said once: ${said}`);
     assert.equal(await page.evaluate(() => window.sodaEditor.editor.fault?.link?.id), 2);
-    await page.click(".validate-box button:has-text('Show')");
+    await page.click(".validate-box .show-fault");
     assert.equal(await page.evaluate(() => [...window.sodaEditor.editor.selLinks].map((l) => l.id).join()), "2");
     await screenshot(page, "build-fault");
   });

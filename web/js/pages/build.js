@@ -250,9 +250,11 @@ export async function render(main, params, query) {
     } else {
       const e = r.error || {};
       const target = faultOf(e.where);
-      validBox.append(h("p", { class: "invalid", dataset: { valid: "false" } }, "✗ ", e.message || "invalid"),
-        e.where ? h("p", { class: "small" }, "At ", h("code", { class: "where" }, e.where),
-          target ? h("button", { type: "button", class: "btn small secondary", onclick: () => showFault(target, true) }, "Show") : null) : null);
+      // The loader's message usually names the place already; say it once.
+      const msgText = e.message || "invalid";
+      validBox.append(h("p", { class: "invalid", dataset: { valid: "false", where: e.where || "" } }, "✗ ", msgText),
+        e.where && !msgText.includes(e.where) ? h("p", { class: "small" }, "At ", h("code", { class: "where" }, e.where)) : null,
+        target ? h("button", { type: "button", class: "btn small secondary show-fault", onclick: () => showFault(target, true) }, "Show it") : null);
       if (target) showFault(target, false);
     }
     editor.kick();

@@ -111,8 +111,8 @@ describe("the editor in Chromium", { concurrency: false }, () => {
 
     // Validation as you go: the server's loader accepts it.
     if (hasValidate) {
-      await page.waitForSelector(".validate-box .valid", { timeout: 10000 });
-      assert.match(await page.textContent(".validate-box"), /4 masses, 3 springs, 2 muscles/);
+      await page.waitForFunction(() => /4 masses, 3 springs, 2 muscles/.test(document.querySelector(".validate-box .valid")?.parentElement.textContent || ""), null, { timeout: 10000 });
+      assert.doesNotMatch(await page.textContent(".validate-box"), /null|undefined/);
     }
 
     // Export: the downloaded file is the page's XML, and the loader takes it.

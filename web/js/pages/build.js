@@ -243,18 +243,18 @@ export async function render(main, params, query) {
     editor.fault = null;
     for (const el of worldBox.querySelectorAll(".fault")) el.classList.remove("fault");
     if (r.valid) {
-      validBox.append(h("p", { class: "valid", dataset: { valid: "true" } }, "✓ The loader accepts it."),
+      validBox.append(...[h("p", { class: "valid", dataset: { valid: "true" } }, "✓ The loader accepts it."),
         h("p", { class: "small muted" }, `${r.masses} masses, ${r.springs} springs, ${r.muscles} muscles · hash `, h("code", { class: "hash" }, (r.hash || "").slice(0, 12))),
         r.natural_direction ? h("p", { class: "small" }, `Walks ${r.natural_direction} by itself.`) : null,
-        r.duplicate_of ? h("p", { class: "small warn" }, "The same creature is on the ladder already: ", h("a", { href: `/models/${r.duplicate_of}` }, `#${r.duplicate_of}`), ". An upload would be refused.") : null);
+        r.duplicate_of ? h("p", { class: "small warn" }, "The same creature is on the ladder already: ", h("a", { href: `/models/${r.duplicate_of}` }, `#${r.duplicate_of}`), ". An upload would be refused.") : null].filter(Boolean));
     } else {
       const e = r.error || {};
       const target = faultOf(e.where);
       // The loader's message usually names the place already; say it once.
       const msgText = e.message || "invalid";
-      validBox.append(h("p", { class: "invalid", dataset: { valid: "false", where: e.where || "" } }, "✗ ", msgText),
+      validBox.append(...[h("p", { class: "invalid", dataset: { valid: "false", where: e.where || "" } }, "✗ ", msgText),
         e.where && !msgText.includes(e.where) ? h("p", { class: "small" }, "At ", h("code", { class: "where" }, e.where)) : null,
-        target ? h("button", { type: "button", class: "btn small secondary show-fault", onclick: () => showFault(target, true) }, "Show it") : null);
+        target ? h("button", { type: "button", class: "btn small secondary show-fault", onclick: () => showFault(target, true) }, "Show it") : null].filter(Boolean));
       if (target) showFault(target, false);
     }
     editor.kick();

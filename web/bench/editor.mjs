@@ -19,7 +19,7 @@ const SHARED = process.env.SODA_SHARED_MODELS || path.resolve(REPO, "..", "share
 const median = (xs) => { const s = [...xs].sort((a, b) => a - b); const n = s.length; return n ? (n % 2 ? s[(n - 1) / 2] : (s[n / 2 - 1] + s[n / 2]) / 2) : NaN; };
 const p99 = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length * 0.99)] ?? NaN;
 
-const server = await startServer({ seed: false, args: ["--no-ladder", "--placement-matches", "0", "--log-level", "error"] });
+const server = await startServer({ seed: false, args: ["--no-ladder", "--placement-matches", "0", "--log-level", "error", "--previews-per-minute", "10000"] });
 const browser = await launchBrowser();
 try {
   const ctx = await browser.newContext({ viewport: { width: 1280, height: 860 } });

@@ -8,7 +8,7 @@ import { test, describe, before, after } from "node:test";
 import assert from "node:assert/strict";
 import { readFileSync, readdirSync } from "node:fs";
 import path from "node:path";
-import { startServer, client, launchBrowser, screenshot, watchErrors, waitFor, MODELS } from "./helpers.mjs";
+import { startServer, client, register, launchBrowser, screenshot, watchErrors, waitFor, MODELS } from "./helpers.mjs";
 
 const DESKTOP = { width: 1280, height: 860 };
 const PHONE = { width: 375, height: 740 };
@@ -170,6 +170,13 @@ describe("the editor in Chromium", { concurrency: false }, () => {
     const ladder = (await api.get("/api/ladder?limit=50")).json.ladder;
     const parent = ladder.find((e) => e.model.name === "tumbling_cube").model;
     await page.goto(server.url + "/build");
+    // Signed in (flow 1 registered through the page; run alone, this test registers itself).
+    if (!(await page.evaluate(() => localStorage.getItem("sodasumo.token")))) {
+      const name = `rx_${Date.now() % 100000}`;
+      const tok = await register(server.url, name);
+      await page.evaluate(([n, t]) => { localStorage.setItem("sodasumo.token", t); localStorage.setItem("sodasumo.account", n); }, [name, tok]);
+      await page.reload();
+    }
     await page.waitForSelector(".editor-canvas");
     await page.fill("#remix-q", "tumbling");
     await page.click(".start-menu button:has-text('Find')");

@@ -70,7 +70,7 @@ describe("the editor in Chromium", { concurrency: false }, () => {
       return files.filter(([, x]) => ModelDoc.fromParsed(parseModelXml(x)).toXml().xml !== x).map(([f]) => f);
     }, files);
     assert.deepEqual(differ, []);
-    // The templates the page offers are the project's own files, unchanged.
+    // The templates the page offers are links to the project's own files (web/templates/ -> models/).
     for (const f of readdirSync(path.join(MODELS, "..", "web", "templates"))) {
       assert.equal(readFileSync(path.join(MODELS, "..", "web", "templates", f), "utf8"), readFileSync(path.join(MODELS, f), "utf8"), f);
     }

@@ -1,7 +1,7 @@
 // /build: the creature editor. It never simulates: "Test run" asks the server (POST /api/preview)
 // and plays the replay in the bout page's player; validation is the server's loader (POST
 // /api/models/validate, debounced after each change); upload is POST /api/models with the saved
-// token (and `parent` for a remix). Start: blank, a template (web/templates/, copies of models/),
+// token (and `parent` for a remix). Start: blank, a template (web/templates/, links to models/),
 // a file, a ladder model (remix) or a URL (POST /api/models/import).
 
 import { h, clear, fmt } from "../util.js";

@@ -1280,6 +1280,7 @@ paths:
         - name: model
           in: query
           schema: {type: integer}
+        - $ref: '#/components/parameters/offset'
         - $ref: '#/components/parameters/limit'
       responses:
         '200':

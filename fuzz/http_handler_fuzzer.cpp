@@ -34,9 +34,11 @@
 #include "bouts/replay_cache.hpp"
 #include "bouts/replay_queue.hpp"
 #include "bouts/replay_service.hpp"
+#include "bouts/sandbox.hpp"
 #include "bouts/worker_pool.hpp"
 #include "config.hpp"
 #include "http/api.hpp"
+#include "import/import_service.hpp"
 #include "ladder/ladder_cache.hpp"
 #include "ladder/ladder_service.hpp"
 #include "live/live_service.hpp"
@@ -71,7 +73,11 @@ struct harness {
   srv::bouts::replay_cache replay_cache;
   srv::bouts::replay_queue replay_queue;
   srv::bouts::replay_service replays;
+  srv::bouts::replay_queue preview_queue;
+  srv::bouts::replay_queue evaluate_queue;
+  srv::bouts::sandbox sandbox;
   boost::asio::io_context ioc;
+  srv::import::import_service imports;
   srv::live::live_service live;
   http::api api;
 
@@ -103,8 +109,15 @@ struct harness {
         replay_cache(1 << 20),
         replay_queue({1, 16, 10}),  // never started: the store has no finished bout to replay
         replays(store, models, replay_queue, replay_cache),
+        // Room for no job: a preview or an evaluation that passes every check
+        // is refused 503 busy inline, so each request is answered before
+        // LLVMFuzzerTestOneInput returns.
+        preview_queue({1, 0, 0}),
+        evaluate_queue({1, 0, 10}),
+        sandbox(models, preview_queue, evaluate_queue),
+        imports(settings.imports),  // no --import-hosts: imports are refused before any fetch
         live(ioc, store, replays, stats, {4, 16}),
-        api({settings, store, ladder, pool, replays, stats, live, ladder_facts}) {
+        api({settings, store, ladder, pool, replays, stats, live, ladder_facts, imports, sandbox}) {
     const auto account = store.create_account("fuzzer", srv::token_hash("sst_fuzz"));
     const std::string xml = SODA_FUZZ_SEED_MODEL;
     std::ifstream in(xml, std::ios::binary);
@@ -191,8 +204,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (++answers > 1) violated("a request was answered twice", "");
     check_reply(r);
   });
-  // Replays of finished bouts answer from a worker; this store has none, so
-  // every answer is in by now.
+  // Replays of finished bouts answer from a worker; this store has none, the
+  // sandbox queues hold nothing and imports are off, so every answer is in by now.
   if (answers != 1) violated("a request was not answered", std::string(req.target()));
   return 0;
 }

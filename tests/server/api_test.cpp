@@ -293,6 +293,39 @@ TEST_F(ApiTest, ChallengeRunsOnTheWorkersAndItsReplayMatchesItsHash) {
   expect_error(http_get(port, "/api/bouts/999/replay"), 404, "not_found");
 }
 
+TEST_F(ApiTest, BoutListsPageByOffsetNewestFirst) {
+  start();
+  const auto token = register_account(port, "alice");
+  const auto a = upload(port, token, xml("inchworm")).json()["id"].get<int>();
+  const auto b = upload(port, token, xml("bulldozer")).json()["id"].get<int>();
+  for (int i = 0; i < 3; ++i) {
+    ASSERT_EQ(http_post(port, "/api/bouts", nlohmann::json{{"left", a}, {"right", b}, {"seconds", 1}}.dump(),
+                        bearer(token))
+                  .status,
+              202u);
+  }
+  const auto ids = [&](const std::string& target) {
+    std::vector<int> out;
+    for (const auto& bout : http_get(port, target).json()["bouts"]) out.push_back(bout["id"].get<int>());
+    return out;
+  };
+  for (const std::string filter : {"model=" + std::to_string(a) + "&", std::string()}) {
+    // Placement bouts may still be added meanwhile: compare against a list that did not move.
+    bool compared = false;
+    for (int attempt = 0; attempt < 20 && !compared; ++attempt) {
+      const auto all = ids("/api/bouts?" + filter + "limit=200");
+      const auto second = ids("/api/bouts?" + filter + "offset=1&limit=2");
+      const auto past_end = ids("/api/bouts?" + filter + "offset=" + std::to_string(all.size()) + "&limit=2");
+      if (ids("/api/bouts?" + filter + "limit=200") != all) continue;
+      ASSERT_GE(all.size(), 3u);
+      EXPECT_EQ(second, std::vector<int>(all.begin() + 1, all.begin() + 3)) << filter;
+      EXPECT_TRUE(past_end.empty()) << filter;
+      compared = true;
+    }
+    EXPECT_TRUE(compared) << "the bout list never held still: " << filter;
+  }
+}
+
 TEST_F(ApiTest, ATamperedResultIsAnErrorNotADifferentReplay) {
   start();
   const auto token = register_account(port, "alice");

@@ -14,7 +14,7 @@ using namespace soda::test;
 
 int ladder_bouts(soda::server::app& app) {
   int n = 0;
-  for (const auto& b : app.store().bouts(std::nullopt, 10000)) {
+  for (const auto& b : app.store().bouts(std::nullopt, 0, 10000)) {
     if (b.spec.kind == "ladder" || b.spec.kind == "placement") ++n;
   }
   return n;

@@ -116,7 +116,7 @@ void api::list_bouts(const request& req, const route_match& m, responder respond
     if (!model) return respond(bad_field(req, "model", "model must be a model id"));
   }
   nlohmann::json list = nlohmann::json::array();
-  for (const auto& b : s_.store.bouts(model, page->limit)) list.push_back(bout_json(b));
+  for (const auto& b : s_.store.bouts(model, page->offset, page->limit)) list.push_back(bout_json(b));
   respond(json_reply(req, status::ok, nlohmann::json{{"bouts", std::move(list)}}));
 }
 

@@ -148,7 +148,7 @@ void api::get_model(const request& req, const route_match& m, responder respond)
   }
   auto out = model_json(*model, s_.ladder.rank_of(model->id));
   nlohmann::json recent = nlohmann::json::array();
-  for (const auto& b : s_.store.bouts(model->id, 10)) recent.push_back(bout_json(b));
+  for (const auto& b : s_.store.bouts(model->id, 0, 10)) recent.push_back(bout_json(b));
   out["recent_bouts"] = std::move(recent);
   nlohmann::json history = nlohmann::json::array();
   for (const auto& match : s_.store.matches_of(model->id, 100)) {

@@ -450,21 +450,26 @@ std::optional<bout_record> store::bout(row_id id) {
   return read_bout(q);
 }
 
-std::vector<bout_record> store::bouts(std::optional<row_id> model_id, int limit) {
+std::vector<bout_record> store::bouts(std::optional<row_id> model_id, int offset, int limit) {
   std::scoped_lock lock(mutex_);
   std::vector<bout_record> out;
   if (model_id) {
     // Two index range scans, merged by id: faster than an OR over both columns.
+    // Each side needs at most offset + limit rows for the merged page.
     Statement q(db_, std::string("SELECT ") + bout_columns +
                          " WHERE b.id IN (SELECT id FROM (SELECT id FROM bouts WHERE left_id = ?1 "
-                         "ORDER BY id DESC LIMIT ?2) UNION SELECT id FROM (SELECT id FROM bouts "
-                         "WHERE right_id = ?1 ORDER BY id DESC LIMIT ?2)) ORDER BY b.id DESC LIMIT ?2");
+                         "ORDER BY id DESC LIMIT ?4) UNION SELECT id FROM (SELECT id FROM bouts "
+                         "WHERE right_id = ?1 ORDER BY id DESC LIMIT ?4)) ORDER BY b.id DESC "
+                         "LIMIT ?2 OFFSET ?3");
     q.bind(1, *model_id);
     q.bind(2, limit);
+    q.bind(3, offset);
+    q.bind(4, static_cast<std::int64_t>(offset) + limit);
     while (q.executeStep()) out.push_back(read_bout(q));
   } else {
-    Statement q(db_, std::string("SELECT ") + bout_columns + " ORDER BY b.id DESC LIMIT ?");
+    Statement q(db_, std::string("SELECT ") + bout_columns + " ORDER BY b.id DESC LIMIT ? OFFSET ?");
     q.bind(1, limit);
+    q.bind(2, offset);
     while (q.executeStep()) out.push_back(read_bout(q));
   }
   return out;

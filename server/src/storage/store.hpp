@@ -133,7 +133,8 @@ class store {
   // ---- bouts
   row_id enqueue_bout(const bout_spec& spec, int priority);
   std::optional<bout_record> bout(row_id id);
-  std::vector<bout_record> bouts(std::optional<row_id> model_id, int limit);
+  // Newest first; `offset` rows skipped.
+  std::vector<bout_record> bouts(std::optional<row_id> model_id, int offset, int limit);
   int queued_challenges(row_id account_id);
   // The next queued bout by priority then id, now marked running; broadcast
   // bouts only when `live_ok` (the broadcasts have room).

@@ -25,17 +25,15 @@ export async function render(main, params) {
   const chart = h("div", { class: "chart" });
   const bouts = h("div", { class: "table-wrap" });
   const boutPager = h("nav", { class: "pager bout-pager", "aria-label": "Bout pages" });
-  // Bouts a page at a time, newest first. GET /api/bouts takes `limit` (at most 200) but not
-  // `offset` (the server ignores it), so a page is the tail of the first offset + PAGE.
+  // Bouts a page at a time, newest first: one more than a page tells whether there is an older one.
   let boutOffset = 0;
   const loadBouts = async () => {
-    const want = Math.min(BOUTS_MAX, boutOffset + BOUTS_PAGE);
-    const page = await api.bouts({ model: id, limit: want });
+    const page = await api.bouts({ model: id, offset: boutOffset, limit: BOUTS_PAGE + 1 });
     const all = page.bouts || [];
-    const shown = all.slice(boutOffset, boutOffset + BOUTS_PAGE);
+    const shown = all.slice(0, BOUTS_PAGE);
     renderBouts(bouts, shown, id);
     clear(boutPager);
-    const more = all.length === want && want < BOUTS_MAX;
+    const more = all.length > BOUTS_PAGE;
     if (boutOffset === 0 && !more) return;
     boutPager.append(
       boutOffset > 0 ? h("button", { type: "button", class: "btn secondary small", rel: "prev", onclick: () => { boutOffset = Math.max(0, boutOffset - BOUTS_PAGE); loadBouts(); } }, "← Newer") : h("span"),
@@ -129,7 +127,6 @@ export async function render(main, params) {
 }
 
 const BOUTS_PAGE = 10;
-const BOUTS_MAX = 200;   // the API's largest page
 
 /** The remix family (GET /api/models/{id} `family`): its parent and its remixes. */
 function familyBox(model) {

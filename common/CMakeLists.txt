@@ -1,5 +1,5 @@
 # soda_common: the engine. No I/O, no Boost; everything else links it.
-add_library(soda_common STATIC
+set(SODA_COMMON_SOURCES
   src/model.cpp
   src/model_xml.cpp
   src/utf8.cpp
@@ -25,9 +25,26 @@ add_library(soda_common STATIC
   src/replay_encoder.cpp
   src/replay_decoder.cpp
   src/trajectory_hash_wide.cpp
+  src/variation.cpp
+  src/bout_batch.cpp
+  src/solo.cpp
 )
-target_include_directories(soda_common PUBLIC include PRIVATE src)
-target_link_libraries(soda_common
-  PUBLIC tl::expected
-  PRIVATE soda_warnings pugixml::static ${XXHASH_STATIC})
-target_include_directories(soda_common PRIVATE ${XXHASH_INCLUDE_DIRS})
+
+function(soda_engine_library name pugixml_target xxhash_target)
+  add_library(${name} STATIC ${SODA_COMMON_SOURCES})
+  target_include_directories(${name} PUBLIC include PRIVATE src ${XXHASH_INCLUDE_DIRS})
+  target_link_libraries(${name}
+    PUBLIC tl::expected Threads::Threads
+    PRIVATE soda_warnings ${pugixml_target} ${xxhash_target})
+endfunction()
+
+soda_engine_library(soda_common pugixml::static ${XXHASH_STATIC})
+# The Python module is a shared object: it needs the engine compiled as
+# position-independent code, with hidden symbols so calls inside the engine do
+# not go through the PLT; Debian's static pugixml and xxhash are not PIC, so it
+# links their shared libraries. A second copy keeps the executables' engine as it was.
+if(SODA_BUILD_PYTHON)
+  soda_engine_library(soda_common_pic pugixml::shared PkgConfig::XXHASH)
+  set_target_properties(soda_common_pic PROPERTIES POSITION_INDEPENDENT_CODE ON
+    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+endif()

@@ -13,6 +13,10 @@ add_library(sodasumo_cli_lib STATIC
   src/ladder_format.cpp
   src/league_commands.cpp
   src/watch_command.cpp
+  src/evolve/ga.cpp
+  src/evolve/breeder.cpp
+  src/evolve/fitness_plot.cpp
+  src/evolve/evolve_command.cpp
 )
 target_include_directories(sodasumo_cli_lib PUBLIC src)
 target_link_libraries(sodasumo_cli_lib

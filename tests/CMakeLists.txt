@@ -25,6 +25,22 @@ target_compile_definitions(soda_tests PRIVATE
   SODA_PROJECT_MODELS="${CMAKE_SOURCE_DIR}/models")
 gtest_discover_tests(soda_tests DISCOVERY_TIMEOUT 60)
 
+# The variation operators, the batch runner and the GA (issue 15): their own
+# binary, so working on them does not rebuild every suite.
+add_executable(evolve_tests
+  test_support.cpp
+  variation_test.cpp
+  evolve_test.cpp
+  evolve_quality_test.cpp
+)
+target_link_libraries(evolve_tests PRIVATE sodasumo_cli_lib soda_common soda_warnings GTest::gtest_main
+  nlohmann_json::nlohmann_json Threads::Threads)
+target_compile_definitions(evolve_tests PRIVATE
+  SODA_SHARED_MODELS="${SODA_SHARED_MODELS}"
+  SODA_SHARED_REFERENCE="${SODA_SHARED_REFERENCE}"
+  SODA_PROJECT_MODELS="${CMAKE_SOURCE_DIR}/models")
+gtest_discover_tests(evolve_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
 # The real binary, as a user runs it: exit codes and one-line errors.
 add_test(NAME cli.version COMMAND sodasumo --version)
 add_test(NAME cli.validate_project_models COMMAND sh -c "$<TARGET_FILE:sodasumo> validate ${CMAKE_SOURCE_DIR}/models/*.xml")

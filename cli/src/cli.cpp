@@ -28,6 +28,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   add_client_commands(app, ctx);
   add_league_commands(app, ctx);
   add_watch_commands(app, ctx);
+  add_evolve_command(app, ctx);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {

@@ -27,5 +27,7 @@ void add_client_commands(CLI::App& app, context& ctx);
 void add_league_commands(CLI::App& app, context& ctx);
 // watch BOUT, tv (watch_command.cpp).
 void add_watch_commands(CLI::App& app, context& ctx);
+// evolve SEED.xml... (evolve/evolve_command.cpp).
+void add_evolve_command(CLI::App& app, context& ctx);
 
 }  // namespace soda::cli

@@ -71,7 +71,9 @@ TEST(Variation, EveryChildLoadsAndRoundTrips) {
         model named = *back;
         named.name = a.child.name;
         EXPECT_EQ(named, a.child);
-        if (!a.ok()) EXPECT_EQ(a.child, parent) << a.failure;
+        if (!a.ok()) {
+          EXPECT_EQ(a.child, parent) << a.failure;
+        }
       }
     }
   }

@@ -9,6 +9,7 @@ packages=(
   libspdlog-dev libfmt-dev
   libboost1.81-dev libboost-url1.81-dev libsqlitecpp-dev libsqlite3-dev libssl-dev sqlite3
   libgtest-dev libbenchmark-dev
+  python3-dev python3-pybind11 python3-numpy python3-pytest  # the Python module (python/)
 )
 if [[ "${1:-}" == "--test" ]]; then
   packages+=(clang libclang-rt-14-dev wrk)  # the libFuzzer target; wrk for the server benchmarks

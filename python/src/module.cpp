@@ -14,6 +14,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -35,14 +36,16 @@ namespace {
 
 using array = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
-py::object load_error_type;
+// Created once at import and never freed: a py::object here would be released
+// by a static destructor after the interpreter has finalized.
+PyObject* load_error_type = nullptr;
 
 [[noreturn]] void raise_load_error(const soda::load_error& e, const std::string& subject) {
   const std::string text = subject.empty() ? e.to_string() : subject + ": " + e.to_string();
-  py::object err = load_error_type(text);
+  py::object err = py::reinterpret_borrow<py::object>(load_error_type)(text);
   err.attr("where") = e.where;
   err.attr("message") = e.message;
-  PyErr_SetObject(load_error_type.ptr(), err.ptr());
+  PyErr_SetObject(load_error_type, err.ptr());
   throw py::error_already_set();
 }
 
@@ -259,12 +262,12 @@ soda::variation_outcome mutate(const soda::model& m, std::uint64_t seed, const s
 
 PYBIND11_MODULE(sodasumo, mod) {
   mod.doc() = "SodaSumo's engine: load SodaConstructor models, edit them, play bouts, vary them.";
-  load_error_type = py::reinterpret_borrow<py::object>(
-      PyErr_NewExceptionWithDoc("sodasumo.LoadError",
-                                "A model the loader refuses; .where locates it (\"line 12\", \"Spring#7\"), "
-                                ".message says why, as the CLI does.",
-                                PyExc_ValueError, nullptr));
-  mod.attr("LoadError") = load_error_type;
+  load_error_type = PyErr_NewExceptionWithDoc("sodasumo.LoadError",
+                                              "A model the loader refuses; .where locates it (\"line 12\", "
+                                              "\"Spring#7\"), .message says why, as the CLI does.",
+                                              PyExc_ValueError, nullptr);
+  if (!load_error_type) throw py::error_already_set();
+  mod.attr("LoadError") = py::handle(load_error_type);
   mod.attr("FRAMES_PER_SECOND") = soda::frames_per_second;
   mod.attr("MAX_BOUT_SECONDS") = soda::max_bout_seconds;
 

@@ -3,7 +3,9 @@ bit, editable models, located load errors, batches with the GIL released."""
 import json
 import os
 import subprocess
+import sys
 import threading
+import time
 
 import numpy as np
 import pytest
@@ -108,16 +110,33 @@ def test_bouts_on_two_threads_equal_single_bouts_in_order(project_models):
 
 
 def test_a_bout_releases_the_gil(project_models):
+    # This thread notes the time as it spins while a worker runs a batch. With
+    # the GIL held for the batch it could only run in the switch interval after
+    # the batch returned; released, its notes span the whole batch.
     a = sodasumo.load(project_models / "caterpillar.xml")
     b = sodasumo.load(project_models / "bulldozer.xml")
-    t = threading.Thread(target=lambda: sodasumo.bouts([(a, b)] * 4, threads=1, seconds=60))
-    spins = 0
+    state = {"started": False, "finished": False}
+
+    def work():
+        state["started"] = True
+        state["begin"] = time.perf_counter()
+        sodasumo.bouts([(a, b)] * 8, threads=1, seconds=60)
+        state["finished"] = True
+
+    t = threading.Thread(target=work)
     t.start()
-    while t.is_alive():
+    while not state["started"]:
+        pass
+    notes, spins = [], 0
+    while not state["finished"]:
         spins += 1
+        if spins % 64 == 0:
+            notes.append(time.perf_counter())
     t.join()
-    # With the GIL held for the whole batch this thread could not run at all.
-    assert spins > 1000
+    inside = [n for n in notes if n > state["begin"]]
+    span = inside[-1] - inside[0] if inside else 0
+    whole = time.perf_counter() - state["begin"]
+    assert span > max(0.5 * whole, 4 * sys.getswitchinterval()), (span, whole)
 
 
 def test_trajectory_is_frames_by_masses_by_xy(project_models):

@@ -38,7 +38,9 @@ target_link_libraries(evolve_tests PRIVATE sodasumo_cli_lib soda_common soda_war
 target_compile_definitions(evolve_tests PRIVATE
   SODA_SHARED_MODELS="${SODA_SHARED_MODELS}"
   SODA_SHARED_REFERENCE="${SODA_SHARED_REFERENCE}"
-  SODA_PROJECT_MODELS="${CMAKE_SOURCE_DIR}/models")
+  SODA_PROJECT_MODELS="${CMAKE_SOURCE_DIR}/models"
+  # The quality figure (15,000 bouts) is checked by the optimised builds only.
+  $<$<BOOL:${SODA_SANITIZE}>:SODA_SANITIZED>)
 gtest_discover_tests(evolve_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # The real binary, as a user runs it: exit codes and one-line errors.

@@ -13,6 +13,9 @@ namespace {
 
 TEST(EvolveQuality, TheChampionBeatsDaintywalkerAndScoresMoreAgainstTheFourteen) {
   SODA_REQUIRE_SHARED_MODELS();
+#ifdef SODA_SANITIZED
+  GTEST_SKIP() << "about 15,000 bouts: left to the optimised builds";
+#endif
   std::vector<model> opponents;
   for (const auto& n : test::shared_model_names()) opponents.push_back(test::shared_model(n));
   ASSERT_EQ(opponents.size(), 14u);

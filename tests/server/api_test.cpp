@@ -306,10 +306,11 @@ TEST_F(ApiTest, BoutListsPageByOffsetNewestFirst) {
   }
   const auto ids = [&](const std::string& target) {
     std::vector<int> out;
-    for (const auto& bout : http_get(port, target).json()["bouts"]) out.push_back(bout["id"].get<int>());
+    const auto page = http_get(port, target).json();
+    for (const auto& bout : page["bouts"]) out.push_back(bout["id"].get<int>());
     return out;
   };
-  for (const std::string filter : {"model=" + std::to_string(a) + "&", std::string()}) {
+  for (const std::string& filter : {"model=" + std::to_string(a) + "&", std::string()}) {
     // Placement bouts may still be added meanwhile: compare against a list that did not move.
     bool compared = false;
     for (int attempt = 0; attempt < 20 && !compared; ++attempt) {

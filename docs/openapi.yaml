@@ -223,7 +223,7 @@ components:
         children:
           type: array
           maxItems: 50
-          description: the 50 newest at most, newest first
+          description: "the 50 newest at most, newest first"
           items: {$ref: '#/components/schemas/ModelLink'}
     ValidModel:
       type: object

@@ -98,6 +98,9 @@ TEST_F(ContractCoverage, EveryCostlyRouteIsUnderTheAddressLimit) {
               429, "rate_limited");
   expect_code(http_post(port, "/api/leagues/1/entries", R"({"model_id":1})", bearer(token)), 429,
               "rate_limited");
+  expect_code(http_post(port, "/api/models/import", R"({"url":"https://example.org/walker.xml"})",
+                        bearer(token)),
+              429, "rate_limited");
 }
 
 TEST_F(ContractCoverage, AnyRouteAnswersBeyondTheConnectionCap) {

@@ -433,6 +433,23 @@ TEST_F(EditorApiTest, EvaluateRefusesWhatItCannotPlayAndIsLimitedPerAccount) {
   const auto over = post(ok, h);
   expect_error(over, 429, "rate_limited");
   EXPECT_FALSE(over.header("retry-after").empty());
+  // A body past the server's limit is refused before it is read.
+  expect_error(http_post(port, "/api/evaluate", std::string((1 << 20) + 1, ' '), h), 413,
+               "payload_too_large");
+}
+
+TEST_F(EditorApiTest, AnEvaluationWithNoRoomInItsQueueIsBusy) {
+  auto c = config();
+  c.evaluate_queue = 0;  // every playable evaluation finds the queue full
+  start(std::move(c));
+  const auto token = register_account(port, "yuri");
+  const int a = upload_id(token, xml_of("inchworm"));
+  const auto r = http_post(port, "/api/evaluate",
+                           nlohmann::json{{"candidates", {xml_of("pocket_tripod")}}, {"opponents", {a}}, {"seconds", 1}}
+                               .dump(),
+                           bearer(token));
+  expect_error(r, 503, "busy");
+  EXPECT_FALSE(r.header("retry-after").empty());
 }
 
 }  // namespace

@@ -13,6 +13,12 @@ const PHONE = { width: 375, height: 740 };
 let server, browser, context, page, errors, api;
 
 const frame = async (p) => Number((await p.textContent(".frame-counter")).split("/")[0]);
+// The counter is redrawn on the next animation frame, which a loaded machine may delay: wait for it.
+const frameBecomes = async (p, n) => {
+  await p.waitForFunction((want) => Number((document.querySelector(".frame-counter")?.textContent || "").split("/")[0]) === want, n, { timeout: 10000 })
+    .catch(() => {});
+  return frame(p);
+};
 
 async function doneBout(pred = () => true) {
   return waitFor(async () => {
@@ -80,12 +86,12 @@ describe("visitor fixes and player controls", { concurrency: false }, () => {
     assert.equal(parseFloat(marks.contact).toFixed(3), ((100 * replay.contact) / replay.frames).toFixed(3));
     // Frame step buttons (for touch).
     await page.click(".step-forward"); await page.click(".step-forward");
-    assert.equal(await frame(page), 2);
+    assert.equal(await frameBecomes(page, 2), 2);
     await page.click(".step-back");
-    assert.equal(await frame(page), 1);
+    assert.equal(await frameBecomes(page, 1), 1);
     assert.deepEqual(await page.$$eval(".player-controls .speed option", (o) => o.map((x) => Number(x.value))), [0.25, 0.5, 1, 2, 4, 8, 16]);
     await page.keyboard.press(".");
-    assert.equal(await frame(page), 2);
+    assert.equal(await frameBecomes(page, 2), 2);
     await page.keyboard.press("k");
     await page.waitForSelector(".player-controls button[aria-label='Pause']");
     await page.keyboard.press("k");

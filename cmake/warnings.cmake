@@ -9,10 +9,4 @@ endif()
 if(SODA_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
-  # With clang and the fuzzers on, every target also carries libFuzzer's coverage
-  # instrumentation, so the fuzzers link the very libraries the sanitized tests
-  # use and CI compiles the engine and the server once for both (fuzz/CMakeLists.txt).
-  if(SODA_BUILD_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-    add_compile_options(-fsanitize=fuzzer-no-link)
-  endif()
 endif()

@@ -3,13 +3,10 @@
 # (Beast's parser, the router, http::api on a real SQLite store). Clang only;
 # fuzz/run.sh configures a build, seeds corpora and runs both.
 #
-# libFuzzer only steers by coverage it can see. In the sanitized build (the
-# asan preset, SODA_SANITIZE) every target already carries that instrumentation
-# (cmake/warnings.cmake), so the fuzzers link soda_common and
-# sodasumo_server_lib themselves. In a build of its own (fuzz/run.sh without
-# SODA_FUZZ_BUILD) the engine and the server are compiled again here with the
-# instrumentation (soda_common_fuzz, sodasumo_server_fuzz, from the libraries'
-# own source lists), so the sanitizers stay off every other target.
+# libFuzzer only steers by coverage it can see, so the engine is compiled again
+# here with the fuzzer's instrumentation (soda_common_fuzz, from soda_common's
+# own source list) rather than instrumenting soda_common itself, which would
+# force the sanitizers onto every other target of the same build.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(WARNING "SODA_BUILD_FUZZ needs clang (CXX=clang++); "
                   "${CMAKE_CXX_COMPILER_ID} found, so fuzz_model_loader is not built")
@@ -21,22 +18,6 @@ set(soda_fuzz_compile_flags
   -fsanitize=${soda_fuzz_sanitizers}
   -fno-sanitize-recover=undefined  # UB must crash, or libFuzzer never saves the input
   -fno-omit-frame-pointer)
-
-if(SODA_SANITIZE)
-  add_executable(fuzz_model_loader model_loader_fuzzer.cpp)
-  target_compile_options(fuzz_model_loader PRIVATE -fsanitize=fuzzer)
-  target_link_options(fuzz_model_loader PRIVATE -fsanitize=fuzzer)
-  target_link_libraries(fuzz_model_loader PRIVATE soda_common soda_warnings)
-  if(TARGET sodasumo_server_lib)
-    add_executable(fuzz_http_handler http_handler_fuzzer.cpp)
-    target_compile_options(fuzz_http_handler PRIVATE -fsanitize=fuzzer)
-    target_compile_definitions(fuzz_http_handler PRIVATE
-      SODA_FUZZ_SEED_MODEL="${CMAKE_SOURCE_DIR}/models/bulldozer.xml")
-    target_link_options(fuzz_http_handler PRIVATE -fsanitize=fuzzer)
-    target_link_libraries(fuzz_http_handler PRIVATE sodasumo_server_lib soda_warnings)
-  endif()
-  return()
-endif()
 
 get_target_property(soda_common_dir soda_common SOURCE_DIR)
 get_target_property(soda_common_sources soda_common SOURCES)

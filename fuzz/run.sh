@@ -1,7 +1,6 @@
 #!/usr/bin/env bash
 # fuzz/run.sh SECONDS [HTTP_SECONDS]: builds both libFuzzer targets with clang
-# (in build/fuzz, or in $SODA_FUZZ_BUILD when that build is configured with
-# SODA_BUILD_FUZZ=ON, as the asan preset is) and runs each in turn: fuzz_model_loader for SECONDS, seeded from
+# (build/fuzz) and runs each in turn: fuzz_model_loader for SECONDS, seeded from
 # the real models (../shared/models, SODA_SHARED_MODELS) and the project's;
 # then fuzz_http_handler for HTTP_SECONDS (default SECONDS), seeded from
 # fuzz/http_seeds. A 0 skips that target. Exits non-zero when a fuzzer finds a
@@ -34,14 +33,10 @@ targets=()
 [[ $http_seconds -gt 0 ]] && targets+=(fuzz_http_handler)
 [[ ${#targets[@]} -gt 0 ]] || exit 0
 
-# A build folder that is already configured with the fuzzers (the asan preset's,
-# as scripts/test.sh passes it) is used as it is; otherwise one of its own.
-if ! grep -qs '^SODA_BUILD_FUZZ:BOOL=ON$' "$build/CMakeCache.txt"; then
-  launcher=()
-  command -v ccache >/dev/null 2>&1 && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-  cmake -S "$root" -B "$build" -G Ninja -DSODA_BUILD_FUZZ=ON -DSODA_BUILD_TESTS=OFF \
-    -DSODA_BUILD_BENCH=OFF "${launcher[@]}" >/dev/null
-fi
+launcher=()
+command -v ccache >/dev/null 2>&1 && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+cmake -S "$root" -B "$build" -G Ninja -DSODA_BUILD_FUZZ=ON -DSODA_BUILD_TESTS=OFF \
+  -DSODA_BUILD_BENCH=OFF "${launcher[@]}" >/dev/null
 start=$(date +%s)
 cmake --build "$build" --target "${targets[@]}"
 echo "built ${targets[*]} in $(( $(date +%s) - start )) s"

@@ -254,36 +254,38 @@ TEST_F(EditorApiTest, PreviewsAreLimitedPerAddressWithoutATokenAndPerAccountWith
 
 TEST_F(EditorApiTest, PreviewsBeyondTheQueueAreBusyAndQueuedOnesAreAnsweredStoppingOnStop) {
   auto c = config();
-  c.preview_workers = 1;
+  // No preview thread: a job stays queued until the stop, whatever the
+  // machine's speed (with one thread a quiet machine finished the first
+  // preview before the stop and the test saw no `stopping`).
+  c.preview_workers = 0;
   c.preview_queue = 1;
   start(std::move(c));
   const auto token = register_account(port, "sam");
   const int big = upload_id(token, xml_of("bulldozer"));
-  const auto target = "/api/preview?model=" + std::to_string(big) + "&opponent=" + std::to_string(big) +
-                      "&seconds=20";
-  // One runs, one waits, and the queue has no room for the next two, which
-  // are answered at once; then the stop answers the waiting one and cancels
-  // the running one.
+  const auto target = "/api/preview?model=" + std::to_string(big) + "&seconds=2";
+  // Whichever arrives first takes the queue's only place and the other three
+  // are refused at once; once they are in, the stop answers the queued one.
   std::vector<std::future<http_result>> sent;
   for (int i = 0; i < 4; ++i) {
     sent.push_back(std::async(std::launch::async, [&] { return http_post(port, target, ""); }));
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
-  ASSERT_EQ(sent.back().wait_for(std::chrono::seconds(30)), std::future_status::ready);
+  const auto ready = [&] {
+    int n = 0;
+    for (auto& f : sent) n += f.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
+    return n;
+  };
+  ASSERT_TRUE(wait_for([&] { return ready() >= 3; }, 30));
   server->stop();
+  ASSERT_TRUE(wait_for([&] { return ready() == 4; }, 30));
   std::map<std::string, int> codes;
   for (auto& f : sent) {
     const auto r = f.get();
-    if (r.status == 200) {
-      ++codes["ok"];
-      continue;
-    }
     EXPECT_EQ(r.status, 503u) << r.body;
     EXPECT_FALSE(r.header("retry-after").empty());
-    ++codes[r.json()["error"]["code"].get<std::string>()];
+    ++codes[r.status == 503 ? r.json()["error"]["code"].get<std::string>() : std::to_string(r.status)];
   }
-  EXPECT_GE(codes["busy"], 1) << "ok " << codes["ok"] << ", stopping " << codes["stopping"];
-  EXPECT_GE(codes["stopping"], 1) << "ok " << codes["ok"] << ", busy " << codes["busy"];
+  EXPECT_EQ(codes["busy"], 3);
+  EXPECT_EQ(codes["stopping"], 1);
 }
 
 // ---- parents, families and the ladder's search

@@ -114,6 +114,10 @@ class api {
   void enter_league(const request&, const route_match&, responder) const;
   // api_editor.cpp
   void validate_model(const request&, const route_match&, responder) const;
+  // A preview or evaluation the sandbox did not play: 500 for an error, else
+  // 503 busy (Retry-After `busy_retry_after`) or stopping (Retry-After 30).
+  static reply sandbox_refusal(const request& shape, bouts::sandbox_failure failure,
+                               const std::string& message, const char* busy_retry_after);
   void preview(const request&, const route_match&, responder) const;
   // api_evaluate.cpp
   void evaluate(const request&, const route_match&, responder) const;

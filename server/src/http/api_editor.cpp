@@ -75,6 +75,17 @@ tl::expected<storage::row_id, reply> stored_model_param(const request& req, stor
 
 }  // namespace
 
+reply api::sandbox_refusal(const request& shape, bouts::sandbox_failure failure,
+                           const std::string& message, const char* busy_retry_after) {
+  if (failure == bouts::sandbox_failure::error) {
+    return error_reply(shape, status::internal_server_error, "internal", message);
+  }
+  const bool busy = failure == bouts::sandbox_failure::busy;
+  auto res = error_response(shape, status::service_unavailable, busy ? "busy" : "stopping", message);
+  res.set(beast_http::field::retry_after, busy ? busy_retry_after : "30");
+  return make_reply(shape, std::move(res));
+}
+
 void api::validate_model(const request& req, const route_match&, responder respond) const {
   if (auto refused = refuse_model_body(req)) return respond(std::move(*refused));
   const auto loaded = load_model(req.body());
@@ -172,15 +183,7 @@ void api::preview(const request& req, const route_match& m, responder respond) c
                                       respond](bouts::sandbox_outcome<bouts::preview_output> out) {
     request shape{method, "/", version};
     shape.keep_alive(keep_alive);
-    if (out.failure) {
-      if (*out.failure == bouts::sandbox_failure::error) {
-        return respond(error_reply(shape, status::internal_server_error, "internal", out.message));
-      }
-      const bool busy = *out.failure == bouts::sandbox_failure::busy;
-      auto res = error_response(shape, status::service_unavailable, busy ? "busy" : "stopping", out.message);
-      res.set(beast_http::field::retry_after, busy ? "5" : "30");
-      return respond(make_reply(shape, std::move(res)));
-    }
+    if (out.failure) return respond(sandbox_refusal(shape, *out.failure, out.message, "5"));
     auto& p = *out.value;
     beast_http::response<shared_bytes_body> res{status::ok, version};
     res.set(beast_http::field::content_type, "application/vnd.sodasumo.replay");

@@ -114,16 +114,7 @@ void api::evaluate(const request& req, const route_match&, responder respond) co
           bouts::sandbox_outcome<std::vector<bouts::candidate_evaluation>> out) {
         request shape{method, "/", version};
         shape.keep_alive(keep_alive);
-        if (out.failure) {
-          if (*out.failure == bouts::sandbox_failure::error) {
-            return respond(error_reply(shape, status::internal_server_error, "internal", out.message));
-          }
-          const bool busy = *out.failure == bouts::sandbox_failure::busy;
-          auto res = error_response(shape, status::service_unavailable, busy ? "busy" : "stopping",
-                                    out.message);
-          res.set(beast_http::field::retry_after, "30");
-          return respond(make_reply(shape, std::move(res)));
-        }
+        if (out.failure) return respond(sandbox_refusal(shape, *out.failure, out.message, "30"));
         nlohmann::json results = nlohmann::json::array();
         nlohmann::json points = nlohmann::json::array();
         for (std::size_t i = 0; i < out.value->size(); ++i) {

@@ -55,13 +55,7 @@ std::shared_ptr<const std::string> ladder_cache::page(int offset, int limit) {
     for (int i = offset; i < std::min(total, offset + limit); ++i) {
       entries.push_back(ladder_entry_json(s->rows[static_cast<std::size_t>(i)], i + 1));
     }
-    nlohmann::json body{{"ladder", std::move(entries)},
-                        {"total", total},
-                        {"offset", offset},
-                        {"limit", limit},
-                        {"generation", s->generation},
-                        {"progress", s->progress}};
-    auto serialized = std::make_shared<const std::string>(to_json_text(body));
+    auto serialized = page_text(*s, std::move(entries), total, offset, limit);
     // Odd offsets and limits are served but not all kept, so no client can
     // grow the cache without bound.
     if (s->pages.size() < max_cached_pages) s->pages.emplace(std::pair{offset, limit}, serialized);
@@ -80,6 +74,17 @@ bool contains_folded(std::string_view haystack, std::string_view needle) {
 
 }  // namespace
 
+std::shared_ptr<const std::string> ladder_cache::page_text(const snapshot& s, nlohmann::json entries,
+                                                           int total, int offset, int limit) {
+  nlohmann::json body{{"ladder", std::move(entries)},
+                      {"total", total},
+                      {"offset", offset},
+                      {"limit", limit},
+                      {"generation", s.generation},
+                      {"progress", s.progress}};
+  return std::make_shared<const std::string>(to_json_text(body));
+}
+
 std::shared_ptr<const std::string> ladder_cache::search(std::string_view text, int offset, int limit) {
   auto s = current();
   nlohmann::json entries = nlohmann::json::array();
@@ -92,13 +97,7 @@ std::shared_ptr<const std::string> ladder_cache::search(std::string_view text, i
     }
     ++total;
   }
-  nlohmann::json body{{"ladder", std::move(entries)},
-                      {"total", total},
-                      {"offset", offset},
-                      {"limit", limit},
-                      {"generation", s->generation},
-                      {"progress", s->progress}};
-  return std::make_shared<const std::string>(to_json_text(body));
+  return page_text(*s, std::move(entries), total, offset, limit);
 }
 
 std::optional<int> ladder_cache::rank_of(storage::row_id model) {

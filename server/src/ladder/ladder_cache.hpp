@@ -50,6 +50,9 @@ class ladder_cache {
     std::mutex pages_mutex;
     std::map<std::pair<int, int>, std::shared_ptr<const std::string>> pages;
   };
+  // One page of GET /api/ladder, as the client reads it, serialised once.
+  static std::shared_ptr<const std::string> page_text(const snapshot& s, nlohmann::json entries,
+                                                      int total, int offset, int limit);
   std::shared_ptr<snapshot> current();
   static constexpr std::size_t max_cached_pages = 256;
 

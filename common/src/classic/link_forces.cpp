@@ -15,12 +15,14 @@ namespace soda::classic {
 
 namespace {
 
-void copy_links(const std::vector<link>& from, std::vector<std::uint32_t>& a, std::vector<std::uint32_t>& b,
-                std::vector<double>& rest) {
+template <class Set>
+void copy_links(const std::vector<link>& from, Set& to) {
   for (const link& s : from) {
-    a.push_back(static_cast<std::uint32_t>(s.a));
-    b.push_back(static_cast<std::uint32_t>(s.b));
-    rest.push_back(s.rest_length);
+    to.a.push_back(static_cast<std::uint32_t>(s.a));
+    to.b.push_back(static_cast<std::uint32_t>(s.b));
+    to.xa.push_back(2 * static_cast<std::uint32_t>(s.a));
+    to.xb.push_back(2 * static_cast<std::uint32_t>(s.b));
+    to.rest.push_back(s.rest_length);
   }
 }
 
@@ -41,9 +43,9 @@ inline void add_one(double k, double rest, const double* pa, const double* pb, d
   fb[1] -= fy;
 }
 
-// add_one's (fx, fy), or +0.0 twice where it adds nothing, then their
-// negations; true if fx or fy is NaN.
-inline bool pull_one(double k, double rest, const double* pa, const double* pb, double* out) {
+// add_one's (fx, fy), or +0.0 twice where it adds nothing, at its a end's
+// slot, and their negations at its b end's.
+inline void pull_one(double k, double rest, const double* pa, const double* pb, double* at_a, double* at_b) {
   const double dx = pb[0] - pa[0], dy = pb[1] - pa[1];
   const double length = std::sqrt(dx * dx + dy * dy);
   const double extension = length - rest;
@@ -55,16 +57,15 @@ inline bool pull_one(double k, double rest, const double* pa, const double* pb, 
     fx = dx * per_length;
     fy = dy * per_length;
   }
-  out[0] = fx;
-  out[1] = fy;
-  out[2] = -fx;
-  out[3] = -fy;
-  return std::isnan(fx) || std::isnan(fy);
+  at_a[0] = fx;
+  at_a[1] = fy;
+  at_b[0] = -fx;
+  at_b[1] = -fy;
 }
 
 // Per mass, its links in summing order (springs then muscles, or muscles then
 // springs, each by index). Masses are listed by how many links they have, so
-// the loop over a mass's links runs the same number of times for every mass
+// the loop over a pair's entries runs the same number of times for every pair
 // in a run (no mispredicted exits); within a mass the order is the 2008 one.
 void order_sums(std::size_t masses, const std::vector<link>& first, std::size_t first_at,
                 const std::vector<link>& second, std::size_t second_at, link_forces_sum_order& out) {
@@ -83,22 +84,38 @@ void order_sums(std::size_t masses, const std::vector<link>& first, std::size_t 
   std::stable_sort(by_count.begin(), by_count.end(),
                    [&](std::uint32_t p, std::uint32_t q) { return per_mass[p].size() < per_mass[q].size(); });
   out = {};
-  for (const std::uint32_t m : by_count) {
-    const auto count = static_cast<std::uint32_t>(per_mass[m].size());
-    if (out.runs.empty() || out.runs.back().count != count) out.runs.push_back({count, 0});
-    ++out.runs.back().masses;
-    out.mass.push_back(m);
-    for (const auto& [index, is_b] : per_mass[m]) {
-      out.pull_at.push_back(4 * index + (is_b ? 2 : 0));
+  const std::size_t links = first.size() + second.size();
+  out.slot_a.assign(links, 0);
+  out.slot_b.assign(links, 0);
+  std::uint32_t slot = 0;  // in doubles
+  for (std::size_t k = 0; k < masses;) {
+    const auto count = static_cast<std::uint32_t>(per_mass[by_count[k]].size());
+    std::size_t end = k;
+    while (end < masses && per_mass[by_count[end]].size() == count) ++end;
+    out.runs.push_back({count, static_cast<std::uint32_t>((end - k + 1) / 2)});
+    for (; k < end; k = std::min(k + 2, end)) {
+      const std::uint32_t lanes[2] = {by_count[k], k + 1 < end ? by_count[k + 1] : link_forces_sum_order::no_mass};
+      for (int lane = 0; lane < 2; ++lane) {
+        out.mass.push_back(lanes[lane]);
+        if (lanes[lane] == link_forces_sum_order::no_mass) continue;
+        const auto& entries = per_mass[lanes[lane]];
+        for (std::uint32_t j = 0; j < count; ++j) {
+          const auto [index, is_b] = entries[j];
+          (is_b ? out.slot_b : out.slot_a)[index] = slot + 4 * j + 2 * static_cast<std::uint32_t>(lane);
+        }
+      }
+      slot += 4 * count;
     }
   }
+  out.a_end_of.assign(slot / 2, link_forces_sum_order::no_mass);
+  for (std::size_t i = 0; i < links; ++i) out.a_end_of[out.slot_b[i] / 2] = out.slot_a[i];
 }
 
 }  // namespace
 
 link_forces::link_forces(const body& b) : wide_(wide::available()), avx2_(wide::avx2_available()) {
-  copy_links(b.springs, springs_.a, springs_.b, springs_.rest);
-  copy_links(b.muscles, muscles_.a, muscles_.b, muscles_.rest);
+  copy_links(b.springs, springs_);
+  copy_links(b.muscles, muscles_);
   for (const link& s : b.muscles) {
     muscle_amplitude_.push_back(s.amplitude);
     muscle_sin_phase_.push_back(s.sin_phase);
@@ -108,31 +125,35 @@ link_forces::link_forces(const body& b) : wide_(wide::available()), avx2_(wide::
   const std::size_t n_springs = b.springs.size();
   order_sums(b.size(), b.springs, 0, b.muscles, n_springs, sums_[1]);
   order_sums(b.size(), b.muscles, n_springs, b.springs, 0, sums_[0]);
-  pull_.resize(4 * (b.springs.size() + b.muscles.size()));
+  // Lanes no link writes stay +0.0.
+  for (int order = 0; order < 2; ++order) slots_[order].assign(2 * sums_[order].a_end_of.size(), 0.0);
 }
 
 void link_forces::apply(body& b, bool springs_first) {
   const std::size_t n = b.size();
   xy_.resize(2 * n);
   if (wide_) axy_.assign(2 * n, 0.0);
-  for (std::size_t i = 0; i < n; ++i) {
+  std::size_t i = avx2_ ? wide::interleave_avx2(n, b.x.data(), b.y.data(), xy_.data()) : 0;
+  for (; i < n; ++i) {
     xy_[2 * i] = b.x[i];
     xy_[2 * i + 1] = b.y[i];
   }
   // muscle_length(), term by term.
   const wave_angle w = wave_at(b);
-  for (std::size_t i = 0; i < muscle_rest_.size(); ++i) {
-    const double s = w.sin_w * muscle_cos_phase_[i] + w.cos_w * muscle_sin_phase_[i];
-    muscle_rest_[i] = muscles_.rest[i] * (1.0 + b.wave_amplitude * muscle_amplitude_[i] * s);
+  for (std::size_t m = 0; m < muscle_rest_.size(); ++m) {
+    const double s = w.sin_w * muscle_cos_phase_[m] + w.cos_w * muscle_sin_phase_[m];
+    muscle_rest_[m] = muscles_.rest[m] * (1.0 + b.wave_amplitude * muscle_amplitude_[m] * s);
   }
   if (!wide_) {
-    bool unordered = false;
-    pulls(b.k, springs_, springs_.rest.data(), pull_.data(), unordered);
-    pulls(b.k, muscles_, muscle_rest_.data(), pull_.data() + 4 * springs_.rest.size(), unordered);
-    if (unordered)
-      sum_exactly(b, sums_[springs_first]);
-    else
-      sum(b, sums_[springs_first]);
+    const sum_order& order = sums_[springs_first];
+    double* slots = slots_[springs_first].data();
+    const std::size_t n_springs = springs_.rest.size();
+    pulls(b.k, springs_, springs_.rest.data(), order.slot_a.data(), order.slot_b.data(), slots);
+    pulls(b.k, muscles_, muscle_rest_.data(), order.slot_a.data() + n_springs, order.slot_b.data() + n_springs,
+          slots);
+    // A NaN pull makes its mass's sum NaN; a NaN sum without one (inf - inf)
+    // sums the same either way, so redoing it exactly never changes a bit.
+    if (!sum(b, order, slots)) sum_exactly(b, order, slots);
     return;
   }
   if (springs_first) {
@@ -142,9 +163,9 @@ void link_forces::apply(body& b, bool springs_first) {
     add(b.k, muscles_, muscle_rest_.data());
     add(b.k, springs_, springs_.rest.data());
   }
-  for (std::size_t i = 0; i < n; ++i) {
-    b.ax[i] = axy_[2 * i];
-    b.ay[i] = axy_[2 * i + 1];
+  for (std::size_t m = 0; m < n; ++m) {
+    b.ax[m] = axy_[2 * m];
+    b.ay[m] = axy_[2 * m + 1];
   }
 }
 
@@ -184,20 +205,19 @@ void link_forces::add(double k, const link_set& s, const double* rest) {
   for (; i < n; ++i) add_one(k, rest[i], xy + 2 * ia[i], xy + 2 * ib[i], f + 2 * ia[i], f + 2 * ib[i]);
 }
 
-void link_forces::pulls(double k, const link_set& s, const double* rest, double* out, bool& unordered) const {
+void link_forces::pulls(double k, const link_set& s, const double* rest, const std::uint32_t* slot_a,
+                        const std::uint32_t* slot_b, double* slots) const {
   const std::size_t n = s.rest.size();
-  const std::uint32_t* ia = s.a.data();
-  const std::uint32_t* ib = s.b.data();
+  const std::uint32_t* xa = s.xa.data();
+  const std::uint32_t* xb = s.xb.data();
   const double* xy = xy_.data();
-  std::size_t i = avx2_ ? wide::pulls_avx2(k, n, ia, ib, rest, xy, out, unordered) : 0;
+  std::size_t i = avx2_ ? wide::pulls_avx2(k, n, xa, xb, rest, xy, slots, slot_a, slot_b) : 0;
 #ifdef __SSE2__
   // add's two-lane loop, storing instead of summing.
   const __m128d sign = _mm_set1_pd(-0.0), zero = _mm_setzero_pd(), k2 = _mm_set1_pd(k);
-  __m128d nan = zero;
   for (; i + 2 <= n; i += 2) {
-    const __m128d d0 = _mm_sub_pd(_mm_loadu_pd(xy + 2 * std::size_t{ib[i]}), _mm_loadu_pd(xy + 2 * std::size_t{ia[i]}));
-    const __m128d d1 =
-        _mm_sub_pd(_mm_loadu_pd(xy + 2 * std::size_t{ib[i + 1]}), _mm_loadu_pd(xy + 2 * std::size_t{ia[i + 1]}));
+    const __m128d d0 = _mm_sub_pd(_mm_loadu_pd(xy + xb[i]), _mm_loadu_pd(xy + xa[i]));
+    const __m128d d1 = _mm_sub_pd(_mm_loadu_pd(xy + xb[i + 1]), _mm_loadu_pd(xy + xa[i + 1]));
     const __m128d dx = _mm_unpacklo_pd(d0, d1), dy = _mm_unpackhi_pd(d0, d1);
     const __m128d length = _mm_sqrt_pd(_mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy)));
     const __m128d extension = _mm_sub_pd(length, _mm_loadu_pd(rest + i));
@@ -207,69 +227,84 @@ void link_forces::pulls(double k, const link_set& s, const double* rest, double*
     const __m128d pulls = _mm_and_pd(_mm_cmpneq_pd(extension, zero), _mm_cmpneq_pd(length, zero));
     const __m128d fx = _mm_and_pd(pulls, _mm_mul_pd(dx, per_length));
     const __m128d fy = _mm_and_pd(pulls, _mm_mul_pd(dy, per_length));
-    nan = _mm_or_pd(nan, _mm_or_pd(_mm_cmpunord_pd(fx, fx), _mm_cmpunord_pd(fy, fy)));
     const __m128d f0 = _mm_unpacklo_pd(fx, fy), f1 = _mm_unpackhi_pd(fx, fy);
-    _mm_storeu_pd(out + 4 * i, f0);
-    _mm_storeu_pd(out + 4 * i + 2, _mm_xor_pd(f0, sign));
-    _mm_storeu_pd(out + 4 * i + 4, f1);
-    _mm_storeu_pd(out + 4 * i + 6, _mm_xor_pd(f1, sign));
+    _mm_storeu_pd(slots + slot_a[i], f0);
+    _mm_storeu_pd(slots + slot_b[i], _mm_xor_pd(f0, sign));
+    _mm_storeu_pd(slots + slot_a[i + 1], f1);
+    _mm_storeu_pd(slots + slot_b[i + 1], _mm_xor_pd(f1, sign));
   }
-  unordered |= _mm_movemask_pd(nan) != 0;
 #endif
-  for (; i < n; ++i) unordered |= pull_one(k, rest[i], xy + 2 * ia[i], xy + 2 * ib[i], out + 4 * i);
+  for (; i < n; ++i) pull_one(k, rest[i], xy + xa[i], xy + xb[i], slots + slot_a[i], slots + slot_b[i]);
 }
 
-// Each mass's sums, its links in order, from +0.0: a's += fx and b's -= fx,
+// Each mass's sum, its links in order, from +0.0: a's += fx and b's -= fx,
 // the very operations add performs on it. Here b's is sum + (-fx): IEEE 754
 // defines x - y as x + (-y), so the two give the same bits for every x and
-// y that is not NaN (a NaN's sign could differ: see sum_exactly).
-void link_forces::sum(body& b, const sum_order& order) const {
+// y that is not NaN (a NaN's sign could differ: see sum_exactly). False if a
+// sum is NaN.
+bool link_forces::sum(body& b, const sum_order& order, const double* slots) const {
+  if (avx2_) return wide::sum_pairs_avx2(order, slots, b.ax.data(), b.ay.data());
   const std::uint32_t* mass = order.mass.data();
-  const std::uint32_t* pull_at = order.pull_at.data();
-  const double* pull = pull_.data();
   double *ax = b.ax.data(), *ay = b.ay.data();
+  bool nan = false;
   for (const sum_order::run& r : order.runs) {
-    for (std::uint32_t k = 0; k < r.masses; ++k, ++mass, pull_at += r.count) {
+    for (std::uint32_t p = 0; p < r.pairs; ++p, mass += 2, slots += 4 * r.count) {
 #ifdef __SSE2__
-      __m128d total = _mm_setzero_pd();
-      for (std::uint32_t j = 0; j < r.count; ++j) total = _mm_add_pd(total, _mm_loadu_pd(pull + pull_at[j]));
-      _mm_store_sd(ax + *mass, total);
-      _mm_storeh_pd(ay + *mass, total);
-#else
-      double tx = 0.0, ty = 0.0;
+      __m128d first = _mm_setzero_pd(), second = _mm_setzero_pd();
       for (std::uint32_t j = 0; j < r.count; ++j) {
-        tx += pull[pull_at[j]];
-        ty += pull[pull_at[j] + 1];
+        first = _mm_add_pd(first, _mm_loadu_pd(slots + 4 * j));
+        second = _mm_add_pd(second, _mm_loadu_pd(slots + 4 * j + 2));
       }
-      ax[*mass] = tx;
-      ay[*mass] = ty;
+      nan |= _mm_movemask_pd(_mm_or_pd(_mm_cmpunord_pd(first, first), _mm_cmpunord_pd(second, second))) != 0;
+      _mm_store_sd(ax + mass[0], first);
+      _mm_storeh_pd(ay + mass[0], first);
+      if (mass[1] != sum_order::no_mass) {
+        _mm_store_sd(ax + mass[1], second);
+        _mm_storeh_pd(ay + mass[1], second);
+      }
+#else
+      for (int lane = 0; lane < 2; ++lane) {
+        if (mass[lane] == sum_order::no_mass) continue;
+        double tx = 0.0, ty = 0.0;
+        for (std::uint32_t j = 0; j < r.count; ++j) {
+          tx += slots[4 * j + 2 * lane];
+          ty += slots[4 * j + 2 * lane + 1];
+        }
+        nan |= std::isnan(tx) || std::isnan(ty);
+        ax[mass[lane]] = tx;
+        ay[mass[lane]] = ty;
+      }
 #endif
     }
   }
+  return !nan;
 }
 
-// sum() when some pull is NaN: the subtraction itself, so a NaN result has
-// the sign bits the 2008 order gives it.
-void link_forces::sum_exactly(body& b, const sum_order& order) const {
+// sum() when some sum is NaN: the subtraction itself, so a NaN result has
+// the sign bits the 2008 order gives it. A b end subtracts (fx, fy) from its
+// link's a end slot.
+void link_forces::sum_exactly(body& b, const sum_order& order, const double* slots) const {
   const std::uint32_t* mass = order.mass.data();
-  const std::uint32_t* pull_at = order.pull_at.data();
-  const double* pull = pull_.data();
+  std::size_t at = 0;  // the pair's first slot, in doubles
   for (const sum_order::run& r : order.runs) {
-    for (std::uint32_t k = 0; k < r.masses; ++k, ++mass, pull_at += r.count) {
-      double tx = 0.0, ty = 0.0;
-      for (std::uint32_t j = 0; j < r.count; ++j) {
-        // The entry points at (-fx, -fy) for a b end: fx is two doubles back.
-        const std::uint32_t at = pull_at[j];
-        if (at % 4 == 2) {
-          tx -= pull[at - 2];
-          ty -= pull[at - 1];
-        } else {
-          tx += pull[at];
-          ty += pull[at + 1];
+    for (std::uint32_t p = 0; p < r.pairs; ++p, mass += 2, at += 4 * r.count) {
+      for (std::size_t lane = 0; lane < 2; ++lane) {
+        if (mass[lane] == sum_order::no_mass) continue;
+        double tx = 0.0, ty = 0.0;
+        for (std::size_t j = 0; j < r.count; ++j) {
+          const std::size_t slot = at + 4 * j + 2 * lane;
+          const std::uint32_t a_end = order.a_end_of[slot / 2];
+          if (a_end != sum_order::no_mass) {
+            tx -= slots[a_end];
+            ty -= slots[a_end + 1];
+          } else {
+            tx += slots[slot];
+            ty += slots[slot + 1];
+          }
         }
+        b.ax[mass[lane]] = tx;
+        b.ay[mass[lane]] = ty;
       }
-      b.ax[*mass] = tx;
-      b.ay[*mass] = ty;
     }
   }
 }

@@ -94,24 +94,24 @@ __attribute__((target("avx512f"))) std::size_t add_links(double k, std::size_t n
 }
 
 // Four links per step, lane by lane the operations of add_links, but each
-// link's pull is stored as (fx, fy, -fx, -fy) at pull[4 i] instead of being
-// summed, and `unordered` records whether any fx or fy is NaN:
-// differences of links 0 and 2 in one vector and of 1 and 3 in another, one
-// per 128-bit lane, so one unpack gives dx and dy in link order. Only "avx2"
-// is enabled (no FMA), and contraction is off.
-__attribute__((target("avx2"))) std::size_t pulls_avx2(double k, std::size_t n, const std::uint32_t* a,
-                                                       const std::uint32_t* b, const double* rest,
-                                                       const double* xy, double* pull, bool& unordered) {
-  __m256d nan = _mm256_setzero_pd();
+// link's pull is stored, (fx, fy) in its a end's slot and (-fx, -fy) in its b
+// end's, instead of being summed: differences of links 0 and 2 in one vector
+// and of 1 and 3 in another, one per 128-bit lane, so one unpack gives dx and
+// dy in link order. Only "avx2" is enabled (no FMA), and contraction is off.
+__attribute__((target("avx2"))) std::size_t pulls_avx2(double k, std::size_t n, const std::uint32_t* xa,
+                                                       const std::uint32_t* xb, const double* rest,
+                                                       const double* xy, double* slots, const std::uint32_t* slot_a,
+                                                       const std::uint32_t* slot_b) {
   const __m256d k4 = _mm256_set1_pd(k), zero = _mm256_setzero_pd(), sign = _mm256_set1_pd(-0.0);
   const auto diff2 = [xy](std::uint32_t a0, std::uint32_t b0) {
-    return _mm_sub_pd(_mm_loadu_pd(xy + 2 * std::size_t{b0}), _mm_loadu_pd(xy + 2 * std::size_t{a0}));
+    return _mm_sub_pd(_mm_loadu_pd(xy + b0), _mm_loadu_pd(xy + a0));
   };
   std::size_t i = 0;
   for (; i + 4 <= n; i += 4) {
-    const __m256d even = _mm256_insertf128_pd(_mm256_castpd128_pd256(diff2(a[i], b[i])), diff2(a[i + 2], b[i + 2]), 1);
+    const __m256d even =
+        _mm256_insertf128_pd(_mm256_castpd128_pd256(diff2(xa[i], xb[i])), diff2(xa[i + 2], xb[i + 2]), 1);
     const __m256d odd =
-        _mm256_insertf128_pd(_mm256_castpd128_pd256(diff2(a[i + 1], b[i + 1])), diff2(a[i + 3], b[i + 3]), 1);
+        _mm256_insertf128_pd(_mm256_castpd128_pd256(diff2(xa[i + 1], xb[i + 1])), diff2(xa[i + 3], xb[i + 3]), 1);
     const __m256d dx = _mm256_unpacklo_pd(even, odd), dy = _mm256_unpackhi_pd(even, odd);
     const __m256d length = _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)));
     const __m256d extension = _mm256_sub_pd(length, _mm256_loadu_pd(rest + i));
@@ -123,16 +123,96 @@ __attribute__((target("avx2"))) std::size_t pulls_avx2(double k, std::size_t n, 
                                         _mm256_cmp_pd(length, zero, _CMP_NEQ_UQ));
     const __m256d fx = _mm256_and_pd(pulls, _mm256_mul_pd(dx, per_length));
     const __m256d fy = _mm256_and_pd(pulls, _mm256_mul_pd(dy, per_length));
-    nan = _mm256_or_pd(nan, _mm256_or_pd(_mm256_cmp_pd(fx, fx, _CMP_UNORD_Q), _mm256_cmp_pd(fy, fy, _CMP_UNORD_Q)));
-    // (fx, fy) of links 0 and 2, and of 1 and 3, each next to its negation.
+    // (fx, fy) of links 0 and 2, and of 1 and 3, and their negations.
     const __m256d f_even = _mm256_unpacklo_pd(fx, fy), f_odd = _mm256_unpackhi_pd(fx, fy);
     const __m256d n_even = _mm256_xor_pd(f_even, sign), n_odd = _mm256_xor_pd(f_odd, sign);
-    _mm256_storeu_pd(pull + 4 * i, _mm256_permute2f128_pd(f_even, n_even, 0x20));
-    _mm256_storeu_pd(pull + 4 * i + 4, _mm256_permute2f128_pd(f_odd, n_odd, 0x20));
-    _mm256_storeu_pd(pull + 4 * i + 8, _mm256_permute2f128_pd(f_even, n_even, 0x31));
-    _mm256_storeu_pd(pull + 4 * i + 12, _mm256_permute2f128_pd(f_odd, n_odd, 0x31));
+    _mm_storeu_pd(slots + slot_a[i], _mm256_castpd256_pd128(f_even));
+    _mm_storeu_pd(slots + slot_b[i], _mm256_castpd256_pd128(n_even));
+    _mm_storeu_pd(slots + slot_a[i + 1], _mm256_castpd256_pd128(f_odd));
+    _mm_storeu_pd(slots + slot_b[i + 1], _mm256_castpd256_pd128(n_odd));
+    _mm_storeu_pd(slots + slot_a[i + 2], _mm256_extractf128_pd(f_even, 1));
+    _mm_storeu_pd(slots + slot_b[i + 2], _mm256_extractf128_pd(n_even, 1));
+    _mm_storeu_pd(slots + slot_a[i + 3], _mm256_extractf128_pd(f_odd, 1));
+    _mm_storeu_pd(slots + slot_b[i + 3], _mm256_extractf128_pd(n_odd, 1));
   }
-  unordered |= _mm256_movemask_pd(nan) != 0;
+  return i;
+}
+
+namespace {
+
+// One pair's sums over `count` entries from +0.0, entry by entry, each lane
+// in its mass's order; Count > 0 unrolls it.
+template <std::uint32_t Count>
+__attribute__((target("avx2"))) inline __m256d pair_sum(const double* slots, std::uint32_t count) {
+  __m256d total = _mm256_setzero_pd();
+  if constexpr (Count > 0) {
+#pragma GCC unroll 16
+    for (std::uint32_t j = 0; j < Count; ++j) total = _mm256_add_pd(total, _mm256_loadu_pd(slots + 4 * j));
+  } else {
+    for (std::uint32_t j = 0; j < count; ++j) total = _mm256_add_pd(total, _mm256_loadu_pd(slots + 4 * j));
+  }
+  return total;
+}
+
+template <std::uint32_t Count>
+__attribute__((target("avx2"))) inline void sum_run(std::uint32_t count, std::uint32_t pairs, const std::uint32_t*& mass,
+                                                    const double*& slots, double* ax, double* ay, __m256d& nan) {
+  for (std::uint32_t p = 0; p < pairs; ++p, mass += 2, slots += 4 * count) {
+    const __m256d total = pair_sum<Count>(slots, count);
+    nan = _mm256_or_pd(nan, _mm256_cmp_pd(total, total, _CMP_UNORD_Q));
+    const __m128d first = _mm256_castpd256_pd128(total);
+    _mm_store_sd(ax + mass[0], first);
+    _mm_storeh_pd(ay + mass[0], first);
+    if (mass[1] != link_forces_sum_order::no_mass) {
+      const __m128d second = _mm256_extractf128_pd(total, 1);
+      _mm_store_sd(ax + mass[1], second);
+      _mm_storeh_pd(ay + mass[1], second);
+    }
+  }
+}
+
+}  // namespace
+
+__attribute__((target("avx2"))) bool sum_pairs_avx2(const link_forces_sum_order& order, const double* slots,
+                                                    double* ax, double* ay) {
+  __m256d nan = _mm256_setzero_pd();
+  const std::uint32_t* mass = order.mass.data();
+  for (const link_forces_sum_order::run& r : order.runs) {
+    switch (r.count) {
+#define SODA_SUM_RUN(c) \
+  case c:               \
+    sum_run<c>(r.count, r.pairs, mass, slots, ax, ay, nan); \
+    break;
+      SODA_SUM_RUN(1)
+      SODA_SUM_RUN(2)
+      SODA_SUM_RUN(3)
+      SODA_SUM_RUN(4)
+      SODA_SUM_RUN(5)
+      SODA_SUM_RUN(6)
+      SODA_SUM_RUN(7)
+      SODA_SUM_RUN(8)
+      SODA_SUM_RUN(9)
+      SODA_SUM_RUN(10)
+      SODA_SUM_RUN(11)
+      SODA_SUM_RUN(12)
+#undef SODA_SUM_RUN
+      default:
+        sum_run<0>(r.count, r.pairs, mass, slots, ax, ay, nan);
+    }
+  }
+  return _mm256_movemask_pd(nan) == 0;
+}
+
+__attribute__((target("avx2"))) std::size_t interleave_avx2(std::size_t n, const double* x, const double* y,
+                                                            double* xy) {
+  std::size_t i = 0;
+  for (; i + 4 <= n; i += 4) {
+    const __m256d px = _mm256_loadu_pd(x + i), py = _mm256_loadu_pd(y + i);
+    // (x0, y0 | x2, y2) and (x1, y1 | x3, y3)
+    const __m256d low = _mm256_unpacklo_pd(px, py), high = _mm256_unpackhi_pd(px, py);
+    _mm256_storeu_pd(xy + 2 * i, _mm256_permute2f128_pd(low, high, 0x20));
+    _mm256_storeu_pd(xy + 2 * i + 4, _mm256_permute2f128_pd(low, high, 0x31));
+  }
   return i;
 }
 
@@ -144,9 +224,13 @@ std::size_t add_links(double, std::size_t, const std::uint32_t*, const std::uint
 }
 
 std::size_t pulls_avx2(double, std::size_t, const std::uint32_t*, const std::uint32_t*, const double*,
-                       const double*, double*, bool&) {
+                       const double*, double*, const std::uint32_t*, const std::uint32_t*) {
   return 0;
 }
+
+bool sum_pairs_avx2(const link_forces_sum_order&, const double*, double*, double*) { return true; }
+
+std::size_t interleave_avx2(std::size_t, const double*, const double*, double*) { return 0; }
 
 #endif
 

@@ -12,6 +12,8 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "soda/classic/link_forces.hpp"
+
 namespace soda::classic::wide {
 
 // Adds the forces of links 0 .. 8*floor(n/8) - 1 (ends a[i], b[i], rest
@@ -24,7 +26,17 @@ std::size_t add_links(double k, std::size_t n, const std::uint32_t* a, const std
 // per link as add_links, stored as (fx, fy, -fx, -fy) at pull[4 i], four per
 // step (AVX2); nothing is summed. Sets `unordered` if any fx or fy is NaN
 // (leaves it otherwise). Returns how many links it did.
-std::size_t pulls_avx2(double k, std::size_t n, const std::uint32_t* a, const std::uint32_t* b,
-                       const double* rest, const double* xy, double* pull, bool& unordered);
+// Four links per step: (fx, fy) at slots + slot_a[i] and (-fx, -fy) at
+// slots + slot_b[i]; xa and xb are twice the ends' mass indices.
+std::size_t pulls_avx2(double k, std::size_t n, const std::uint32_t* xa, const std::uint32_t* xb,
+                       const double* rest, const double* xy, double* slots, const std::uint32_t* slot_a,
+                       const std::uint32_t* slot_b);
+
+// Every mass's sum of its slots (link_forces_sum_order), two masses per
+// 256-bit add; false if a sum is NaN.
+bool sum_pairs_avx2(const link_forces_sum_order& order, const double* slots, double* ax, double* ay);
+
+// xy[2 i] = x[i], xy[2 i + 1] = y[i], four masses per step; returns how many.
+std::size_t interleave_avx2(std::size_t n, const double* x, const double* y, double* xy);
 
 }  // namespace soda::classic::wide

@@ -24,17 +24,26 @@
 
 namespace soda::classic {
 
-// Which pulls each mass sums, in order (link_forces.cpp): masses grouped in
-// runs of equal link counts, each mass's entries in the 2008 order.
+// Where each link's pull goes, so that each mass's sum reads its entries in
+// the 2008 order from consecutive memory (link_forces.cpp). Masses are grouped
+// in runs of equal link counts and taken two at a time: a pair's entry j is
+// (fx, fy) of the first mass's j-th link next to the second mass's, so one
+// 256-bit add advances both sums by one link, each lane in its own order. A
+// run of an odd number of masses ends in a pair whose second lane is never
+// written (it stays +0.0 and is not stored).
 struct link_forces_sum_order {
   struct run {
-    std::uint32_t count, masses;  // links per mass, masses in the run
+    std::uint32_t count, pairs;  // links per mass, pairs in the run
   };
   std::vector<run> runs;
-  std::vector<std::uint32_t> mass;      // in run order
-  // Per entry: the offset in the pulls of (fx, fy), or of (-fx, -fy) when the
-  // mass is the link's b end.
-  std::vector<std::uint32_t> pull_at;
+  std::vector<std::uint32_t> mass;  // two per pair, in run order; no_mass for an empty lane
+  // Per link (springs then muscles): the offset in doubles of (fx, fy) in the
+  // slots for its a end, and of (-fx, -fy) for its b end.
+  std::vector<std::uint32_t> slot_a, slot_b;
+  // Per slot (two doubles): for a b end's, the offset of its link's a end
+  // slot, which holds (fx, fy) itself; no_mass for an a end's or an unused one.
+  std::vector<std::uint32_t> a_end_of;
+  static constexpr std::uint32_t no_mass = 0xffffffffu;
 };
 
 class link_forces {
@@ -50,20 +59,22 @@ class link_forces {
  private:
   struct link_set {
     std::vector<std::uint32_t> a, b;
+    std::vector<std::uint32_t> xa, xb;  // 2 a and 2 b: where each end's (x, y) is in xy_
     std::vector<double> rest;
   };
   using sum_order = link_forces_sum_order;
   void add(double k, const link_set& s, const double* rest);
-  void pulls(double k, const link_set& s, const double* rest, double* out, bool& unordered) const;
-  void sum(body& b, const sum_order& order) const;
-  void sum_exactly(body& b, const sum_order& order) const;
+  void pulls(double k, const link_set& s, const double* rest, const std::uint32_t* slot_a,
+             const std::uint32_t* slot_b, double* slots) const;
+  bool sum(body& b, const sum_order& order, const double* slots) const;
+  void sum_exactly(body& b, const sum_order& order, const double* slots) const;
 
   link_set springs_, muscles_;
   std::vector<double> muscle_amplitude_, muscle_sin_phase_, muscle_cos_phase_;
   std::vector<double> muscle_rest_;  // of this frame
   std::vector<double> xy_, axy_;     // positions and sums, x and y of each mass side by side
   bool wide_ = false;                // eight links per step (link_forces_wide.hpp)
-  std::vector<double> pull_;         // (fx, fy, -fx, -fy) per link, springs then muscles
+  std::vector<double> slots_[2];     // the pulls, laid out by sums_[springs_first]
   sum_order sums_[2];                // [springs_first]
   bool avx2_ = false;                // four links per step (link_forces_wide.hpp)
 };

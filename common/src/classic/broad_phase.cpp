@@ -9,6 +9,12 @@
 #endif
 
 #include "soda/swept_pairs.hpp"
+#include "wide.hpp"
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#define SODA_WIDE_EXTENT 1
+#endif
 
 namespace soda::classic {
 
@@ -93,6 +99,56 @@ double extent_max_x(const body& b) {
   double e = max(old_x[0], x[0]);
   for (std::size_t i = 0; i < b.size(); ++i) e = max(max(old_x[i], x[i]), e);
   return e;
+}
+
+namespace {
+
+#ifdef SODA_WIDE_EXTENT
+// The largest (Max) or smallest of x and old x over the masses, four lanes
+// folded in any order: without NaN, maxpd and minpd pick a value that
+// compares equal to the strict fold's (only +0.0 and -0.0 tie with different
+// bits, and they compare equal), which is all swept_apart reads. False if
+// some value is NaN.
+template <bool Max>
+__attribute__((target("avx2"))) inline void fold_extent(__m256d now, __m256d old, __m256d& e, __m256d& nan) {
+  nan = _mm256_or_pd(nan, _mm256_cmp_pd(now, old, _CMP_UNORD_Q));
+  e = Max ? _mm256_max_pd(_mm256_max_pd(old, now), e) : _mm256_min_pd(_mm256_min_pd(old, now), e);
+}
+
+template <bool Max>
+__attribute__((target("avx2"))) bool extent_x_avx2(const body& b, double& out) {
+  const std::size_t n = b.size();
+  const double *x = b.x.data(), *old_x = b.old_x.data();
+  __m256d e = _mm256_set1_pd(Max ? -inf : inf), nan = _mm256_setzero_pd();
+  std::size_t i = 0;
+  for (; i + 4 <= n; i += 4) fold_extent<Max>(_mm256_loadu_pd(x + i), _mm256_loadu_pd(old_x + i), e, nan);
+  if (i < n) {
+    // The last masses again, overlapping: a repeat cannot change a min or max.
+    const std::size_t last = n >= 4 ? n - 4 : 0;
+    if (n >= 4) {
+      fold_extent<Max>(_mm256_loadu_pd(x + last), _mm256_loadu_pd(old_x + last), e, nan);
+    } else {
+      for (; i < n; ++i) fold_extent<Max>(_mm256_set1_pd(x[i]), _mm256_set1_pd(old_x[i]), e, nan);
+    }
+  }
+  if (_mm256_movemask_pd(nan) != 0) return false;
+  alignas(32) double lanes[4];
+  _mm256_store_pd(lanes, e);
+  out = lanes[0];
+  for (const double l : lanes) out = Max ? std::max(out, l) : std::min(out, l);
+  return true;
+}
+#endif
+
+}  // namespace
+
+bool swept_apart(const body& left, const body& right) {
+#ifdef SODA_WIDE_EXTENT
+  double left_max = 0, right_min = 0;
+  if (wide::avx2_available() && extent_x_avx2<true>(left, left_max) && extent_x_avx2<false>(right, right_min))
+    return left_max < right_min;
+#endif
+  return extent_max_x(left) < extent_min_x(right);
 }
 
 void broad_phase::prepare(const body& left, const mass_boxes& left_box, const body& right,

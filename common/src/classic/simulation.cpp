@@ -40,7 +40,7 @@ void simulation::collide() {
   // Nothing can touch, or cross, while the models' swept extents are apart;
   // the boxes are only needed when they are not.
   if (left_.size() == 0 || right_.size() == 0) return;
-  if (extent_max_x(left_) < extent_min_x(right_)) return;
+  if (swept_apart(left_, right_)) return;
   left_boxes_.compute(left_);
   right_boxes_.compute(right_);
   if (use_broad_phase_) broad_.prepare(left_, left_boxes_, right_, right_boxes_);

@@ -54,6 +54,11 @@ struct mass_boxes {
 double extent_max_x(const body& b);
 double extent_min_x(const body& b);
 
+// extent_max_x(left) < extent_min_x(right): the models cannot touch or cross
+// this frame. Four masses per step with AVX2 where the CPU has it; a NaN
+// position (where the fold's order could show) asks the two above.
+bool swept_apart(const body& left, const body& right);
+
 class broad_phase {
  public:
   // Boxes the links of both models for this frame's pass, in both directions.

@@ -25,6 +25,7 @@ set(SODA_COMMON_SOURCES
   src/replay_encoder.cpp
   src/replay_decoder.cpp
   src/trajectory_hash_wide.cpp
+  src/trajectory_hash_avx2.cpp
   src/variation.cpp
   src/bout_batch.cpp
   src/solo.cpp

@@ -30,42 +30,37 @@
 
 namespace soda::wide_hash {
 
-struct state {
-  XXH3_state_t* xxh;
-};
-
 #ifdef SODA_WIDE_HASH
 
 namespace {
 
-state* make() {
-  state* s = new state{XXH3_createState()};
-  XXH3_64bits_reset(s->xxh);
+void* make() {
+  XXH3_state_t* s = XXH3_createState();
+  XXH3_64bits_reset(s);
   return s;
 }
 
-}  // namespace
+void destroy(void* s) { XXH3_freeState(static_cast<XXH3_state_t*>(s)); }
 
-void destroy(state* s) {
-  XXH3_freeState(s->xxh);
-  delete s;
+void update(void* s, const void* data, std::size_t bytes) {
+  XXH3_64bits_update(static_cast<XXH3_state_t*>(s), data, bytes);
 }
 
-void update(state* s, const void* data, std::size_t bytes) { XXH3_64bits_update(s->xxh, data, bytes); }
+std::uint64_t digest(const void* s) { return XXH3_64bits_digest(static_cast<const XXH3_state_t*>(s)); }
 
-std::uint64_t digest(const state* s) { return XXH3_64bits_digest(s->xxh); }
+}  // namespace
 
 #pragma GCC pop_options
 
 // Outside the AVX-512F region: this runs on every CPU.
-state* create() { return classic::wide::available() ? make() : nullptr; }
+const ops* avx512() {
+  static constexpr ops table{make, destroy, update, digest};
+  return classic::wide::available() ? &table : nullptr;
+}
 
 #else
 
-state* create() { return nullptr; }
-void destroy(state*) {}
-void update(state*, const void*, std::size_t) {}
-std::uint64_t digest(const state*) { return 0; }
+const ops* avx512() { return nullptr; }
 
 #endif
 

@@ -20,11 +20,11 @@ void copy_links(const std::vector<link>& from, Set& to) {
   for (const link& s : from) {
     to.a.push_back(static_cast<std::uint32_t>(s.a));
     to.b.push_back(static_cast<std::uint32_t>(s.b));
-    to.xa.push_back(2 * static_cast<std::uint32_t>(s.a));
-    to.xb.push_back(2 * static_cast<std::uint32_t>(s.b));
     to.rest.push_back(s.rest_length);
   }
 }
+
+constexpr std::size_t padded(std::size_t links) { return (links + 3) / 4 * 4; }
 
 // apply_spring_force for one link, from its ends' (x, y) pairs.
 inline void add_one(double k, double rest, const double* pa, const double* pb, double* fa, double* fb) {
@@ -107,8 +107,10 @@ void order_sums(std::size_t masses, const std::vector<link>& first, std::size_t 
       slot += 4 * count;
     }
   }
-  out.a_end_of.assign(slot / 2, link_forces_sum_order::no_mass);
+  out.a_end_of.assign(slot / 2 + 1, link_forces_sum_order::no_mass);
   for (std::size_t i = 0; i < links; ++i) out.a_end_of[out.slot_b[i] / 2] = out.slot_a[i];
+  out.slot_a.resize(padded(links), slot);
+  out.slot_b.resize(padded(links), slot);
 }
 
 }  // namespace
@@ -116,12 +118,21 @@ void order_sums(std::size_t masses, const std::vector<link>& first, std::size_t 
 link_forces::link_forces(const body& b) : wide_(wide::available()), avx2_(wide::avx2_available()) {
   copy_links(b.springs, springs_);
   copy_links(b.muscles, muscles_);
+  for (const auto* set : {&b.springs, &b.muscles})
+    for (const link& s : *set) {
+      links_.xa.push_back(2 * static_cast<std::uint32_t>(s.a));
+      links_.xb.push_back(2 * static_cast<std::uint32_t>(s.b));
+      links_.rest.push_back(s.rest_length);
+    }
+  links_.count = links_.rest.size();
+  links_.xa.resize(padded(links_.count), 0);
+  links_.xb.resize(padded(links_.count), 0);
+  links_.rest.resize(padded(links_.count), 0.0);
   for (const link& s : b.muscles) {
     muscle_amplitude_.push_back(s.amplitude);
     muscle_sin_phase_.push_back(s.sin_phase);
     muscle_cos_phase_.push_back(s.cos_phase);
   }
-  muscle_rest_.resize(b.muscles.size());
   const std::size_t n_springs = b.springs.size();
   order_sums(b.size(), b.springs, 0, b.muscles, n_springs, sums_[1]);
   order_sums(b.size(), b.muscles, n_springs, b.springs, 0, sums_[0]);
@@ -140,32 +151,38 @@ void link_forces::apply(body& b, bool springs_first) {
   }
   // muscle_length(), term by term.
   const wave_angle w = wave_at(b);
-  for (std::size_t m = 0; m < muscle_rest_.size(); ++m) {
+  const std::size_t n_springs = springs_.rest.size(), n_muscles = muscles_.rest.size();
+  double* muscle_rest = links_.rest.data() + n_springs;
+  std::size_t m = avx2_ ? wide::muscle_rests_avx2(n_muscles, w.sin_w, w.cos_w, b.wave_amplitude,
+                                                 muscle_amplitude_.data(), muscle_sin_phase_.data(),
+                                                 muscle_cos_phase_.data(), muscles_.rest.data(), muscle_rest)
+                        : 0;
+  for (; m < n_muscles; ++m) {
     const double s = w.sin_w * muscle_cos_phase_[m] + w.cos_w * muscle_sin_phase_[m];
-    muscle_rest_[m] = muscles_.rest[m] * (1.0 + b.wave_amplitude * muscle_amplitude_[m] * s);
+    muscle_rest[m] = muscles_.rest[m] * (1.0 + b.wave_amplitude * muscle_amplitude_[m] * s);
   }
   if (!wide_) {
     const sum_order& order = sums_[springs_first];
     double* slots = slots_[springs_first].data();
-    const std::size_t n_springs = springs_.rest.size();
-    pulls(b.k, springs_, springs_.rest.data(), order.slot_a.data(), order.slot_b.data(), slots);
-    pulls(b.k, muscles_, muscle_rest_.data(), order.slot_a.data() + n_springs, order.slot_b.data() + n_springs,
-          slots);
-    // A NaN pull makes its mass's sum NaN; a NaN sum without one (inf - inf)
-    // sums the same either way, so redoing it exactly never changes a bit.
-    if (!sum(b, order, slots)) sum_exactly(b, order, slots);
+    // A NaN pull makes its mass's sum NaN, and a NaN sum without one (inf -
+    // inf) sums the same either way; so when no sum is NaN the quick pulls
+    // and sums were exact, and otherwise they are redone exactly.
+    pulls(b.k, order, slots, false);
+    if (sum(b, order, slots)) return;
+    pulls(b.k, order, slots, true);
+    sum_exactly(b, order, slots);
     return;
   }
   if (springs_first) {
     add(b.k, springs_, springs_.rest.data());
-    add(b.k, muscles_, muscle_rest_.data());
+    add(b.k, muscles_, muscle_rest);
   } else {
-    add(b.k, muscles_, muscle_rest_.data());
+    add(b.k, muscles_, muscle_rest);
     add(b.k, springs_, springs_.rest.data());
   }
-  for (std::size_t m = 0; m < n; ++m) {
-    b.ax[m] = axy_[2 * m];
-    b.ay[m] = axy_[2 * m + 1];
+  for (std::size_t j = 0; j < n; ++j) {
+    b.ax[j] = axy_[2 * j];
+    b.ay[j] = axy_[2 * j + 1];
   }
 }
 
@@ -205,13 +222,27 @@ void link_forces::add(double k, const link_set& s, const double* rest) {
   for (; i < n; ++i) add_one(k, rest[i], xy + 2 * ia[i], xy + 2 * ib[i], f + 2 * ia[i], f + 2 * ib[i]);
 }
 
-void link_forces::pulls(double k, const link_set& s, const double* rest, const std::uint32_t* slot_a,
-                        const std::uint32_t* slot_b, double* slots) const {
-  const std::size_t n = s.rest.size();
-  const std::uint32_t* xa = s.xa.data();
-  const std::uint32_t* xb = s.xb.data();
+// With AVX2 every link, padding included (its pull goes to a slot no sum
+// reads), in one call; `exact` off takes the quick kernel where it may
+// (link_forces_wide.hpp). Otherwise the real links only.
+void link_forces::pulls(double k, const sum_order& order, double* slots, bool exact) const {
+  const std::uint32_t* xa = links_.xa.data();
+  const std::uint32_t* xb = links_.xb.data();
+  const std::uint32_t* slot_a = order.slot_a.data();
+  const std::uint32_t* slot_b = order.slot_b.data();
+  const double* rest = links_.rest.data();
   const double* xy = xy_.data();
-  std::size_t i = avx2_ ? wide::pulls_avx2(k, n, xa, xb, rest, xy, slots, slot_a, slot_b) : 0;
+  if (avx2_) {
+    const std::size_t all = links_.rest.size();
+    // k * e is |k * e| with e's sign for every k >= 0 and e that is not NaN.
+    if (!exact && k >= 0.0)
+      wide::quick_pulls_avx2(k, all, xa, xb, rest, xy, slots, slot_a, slot_b);
+    else
+      wide::pulls_avx2(k, all, xa, xb, rest, xy, slots, slot_a, slot_b);
+    return;
+  }
+  const std::size_t n = links_.count;
+  std::size_t i = 0;
 #ifdef __SSE2__
   // add's two-lane loop, storing instead of summing.
   const __m128d sign = _mm_set1_pd(-0.0), zero = _mm_setzero_pd(), k2 = _mm_set1_pd(k);

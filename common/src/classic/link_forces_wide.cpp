@@ -93,36 +93,46 @@ __attribute__((target("avx512f"))) std::size_t add_links(double k, std::size_t n
   return i;
 }
 
+namespace {
+
 // Four links per step, lane by lane the operations of add_links, but each
 // link's pull is stored, (fx, fy) in its a end's slot and (-fx, -fy) in its b
 // end's, instead of being summed: differences of links 0 and 2 in one vector
 // and of 1 and 3 in another, one per 128-bit lane, so one unpack gives dx and
 // dy in link order. Only "avx2" is enabled (no FMA), and contraction is off.
-__attribute__((target("avx2"))) std::size_t pulls_avx2(double k, std::size_t n, const std::uint32_t* xa,
-                                                       const std::uint32_t* xb, const double* rest,
-                                                       const double* xy, double* slots, const std::uint32_t* slot_a,
-                                                       const std::uint32_t* slot_b) {
+// Quick: the shortcuts of quick_pulls_avx2 (link_forces_wide.hpp).
+template <bool Quick>
+__attribute__((target("avx2"))) inline void pulls4(double k, std::size_t n, const std::uint32_t* xa,
+                                                   const std::uint32_t* xb, const double* rest, const double* xy,
+                                                   double* slots, const std::uint32_t* slot_a,
+                                                   const std::uint32_t* slot_b) {
   const __m256d k4 = _mm256_set1_pd(k), zero = _mm256_setzero_pd(), sign = _mm256_set1_pd(-0.0);
-  const auto diff2 = [xy](std::uint32_t a0, std::uint32_t b0) {
-    return _mm_sub_pd(_mm_loadu_pd(xy + b0), _mm_loadu_pd(xy + a0));
-  };
-  std::size_t i = 0;
-  for (; i + 4 <= n; i += 4) {
-    const __m256d even =
-        _mm256_insertf128_pd(_mm256_castpd128_pd256(diff2(xa[i], xb[i])), diff2(xa[i + 2], xb[i + 2]), 1);
-    const __m256d odd =
-        _mm256_insertf128_pd(_mm256_castpd128_pd256(diff2(xa[i + 1], xb[i + 1])), diff2(xa[i + 3], xb[i + 3]), 1);
+  for (std::size_t i = 0; i < n; i += 4) {
+    const __m256d even = _mm256_insertf128_pd(
+        _mm256_castpd128_pd256(_mm_sub_pd(_mm_loadu_pd(xy + xb[i]), _mm_loadu_pd(xy + xa[i]))),
+        _mm_sub_pd(_mm_loadu_pd(xy + xb[i + 2]), _mm_loadu_pd(xy + xa[i + 2])), 1);
+    const __m256d odd = _mm256_insertf128_pd(
+        _mm256_castpd128_pd256(_mm_sub_pd(_mm_loadu_pd(xy + xb[i + 1]), _mm_loadu_pd(xy + xa[i + 1]))),
+        _mm_sub_pd(_mm_loadu_pd(xy + xb[i + 3]), _mm_loadu_pd(xy + xa[i + 3])), 1);
     const __m256d dx = _mm256_unpacklo_pd(even, odd), dy = _mm256_unpackhi_pd(even, odd);
     const __m256d length = _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)));
     const __m256d extension = _mm256_sub_pd(length, _mm256_loadu_pd(rest + i));
-    const __m256d magnitude = _mm256_andnot_pd(sign, _mm256_mul_pd(k4, extension));
-    const __m256d force =
-        _mm256_xor_pd(magnitude, _mm256_and_pd(_mm256_cmp_pd(extension, zero, _CMP_LT_OQ), sign));
-    const __m256d per_length = _mm256_div_pd(force, length);
-    const __m256d pulls = _mm256_and_pd(_mm256_cmp_pd(extension, zero, _CMP_NEQ_UQ),
-                                        _mm256_cmp_pd(length, zero, _CMP_NEQ_UQ));
-    const __m256d fx = _mm256_and_pd(pulls, _mm256_mul_pd(dx, per_length));
-    const __m256d fy = _mm256_and_pd(pulls, _mm256_mul_pd(dy, per_length));
+    __m256d fx, fy;
+    if constexpr (Quick) {
+      const __m256d per_length = _mm256_and_pd(_mm256_cmp_pd(length, zero, _CMP_NEQ_UQ),
+                                               _mm256_div_pd(_mm256_mul_pd(k4, extension), length));
+      fx = _mm256_mul_pd(dx, per_length);
+      fy = _mm256_mul_pd(dy, per_length);
+    } else {
+      const __m256d magnitude = _mm256_andnot_pd(sign, _mm256_mul_pd(k4, extension));
+      const __m256d force =
+          _mm256_xor_pd(magnitude, _mm256_and_pd(_mm256_cmp_pd(extension, zero, _CMP_LT_OQ), sign));
+      const __m256d per_length = _mm256_div_pd(force, length);
+      const __m256d pulls = _mm256_and_pd(_mm256_cmp_pd(extension, zero, _CMP_NEQ_UQ),
+                                          _mm256_cmp_pd(length, zero, _CMP_NEQ_UQ));
+      fx = _mm256_and_pd(pulls, _mm256_mul_pd(dx, per_length));
+      fy = _mm256_and_pd(pulls, _mm256_mul_pd(dy, per_length));
+    }
     // (fx, fy) of links 0 and 2, and of 1 and 3, and their negations.
     const __m256d f_even = _mm256_unpacklo_pd(fx, fy), f_odd = _mm256_unpackhi_pd(fx, fy);
     const __m256d n_even = _mm256_xor_pd(f_even, sign), n_odd = _mm256_xor_pd(f_odd, sign);
@@ -134,6 +144,38 @@ __attribute__((target("avx2"))) std::size_t pulls_avx2(double k, std::size_t n, 
     _mm_storeu_pd(slots + slot_b[i + 2], _mm256_extractf128_pd(n_even, 1));
     _mm_storeu_pd(slots + slot_a[i + 3], _mm256_extractf128_pd(f_odd, 1));
     _mm_storeu_pd(slots + slot_b[i + 3], _mm256_extractf128_pd(n_odd, 1));
+  }
+}
+
+}  // namespace
+
+__attribute__((target("avx2"))) void pulls_avx2(double k, std::size_t n, const std::uint32_t* xa,
+                                                const std::uint32_t* xb, const double* rest, const double* xy,
+                                                double* slots, const std::uint32_t* slot_a,
+                                                const std::uint32_t* slot_b) {
+  pulls4<false>(k, n, xa, xb, rest, xy, slots, slot_a, slot_b);
+}
+
+__attribute__((target("avx2"))) void quick_pulls_avx2(double k, std::size_t n, const std::uint32_t* xa,
+                                                      const std::uint32_t* xb, const double* rest, const double* xy,
+                                                      double* slots, const std::uint32_t* slot_a,
+                                                      const std::uint32_t* slot_b) {
+  pulls4<true>(k, n, xa, xb, rest, xy, slots, slot_a, slot_b);
+}
+
+// muscle_length's operations, lane by lane in its order.
+__attribute__((target("avx2"))) std::size_t muscle_rests_avx2(std::size_t n, double sin_w, double cos_w,
+                                                              double wave_amplitude, const double* amplitude,
+                                                              const double* sin_phase, const double* cos_phase,
+                                                              const double* rest, double* out) {
+  const __m256d s4 = _mm256_set1_pd(sin_w), c4 = _mm256_set1_pd(cos_w), a4 = _mm256_set1_pd(wave_amplitude);
+  const __m256d one = _mm256_set1_pd(1.0);
+  std::size_t i = 0;
+  for (; i + 4 <= n; i += 4) {
+    const __m256d s = _mm256_add_pd(_mm256_mul_pd(s4, _mm256_loadu_pd(cos_phase + i)),
+                                    _mm256_mul_pd(c4, _mm256_loadu_pd(sin_phase + i)));
+    const __m256d scale = _mm256_mul_pd(_mm256_mul_pd(a4, _mm256_loadu_pd(amplitude + i)), s);
+    _mm256_storeu_pd(out + i, _mm256_mul_pd(_mm256_loadu_pd(rest + i), _mm256_add_pd(one, scale)));
   }
   return i;
 }
@@ -223,8 +265,14 @@ std::size_t add_links(double, std::size_t, const std::uint32_t*, const std::uint
   return 0;
 }
 
-std::size_t pulls_avx2(double, std::size_t, const std::uint32_t*, const std::uint32_t*, const double*,
-                       const double*, double*, const std::uint32_t*, const std::uint32_t*) {
+void pulls_avx2(double, std::size_t, const std::uint32_t*, const std::uint32_t*, const double*, const double*, double*,
+                const std::uint32_t*, const std::uint32_t*) {}
+
+void quick_pulls_avx2(double, std::size_t, const std::uint32_t*, const std::uint32_t*, const double*, const double*,
+                      double*, const std::uint32_t*, const std::uint32_t*) {}
+
+std::size_t muscle_rests_avx2(std::size_t, double, double, double, const double*, const double*, const double*,
+                              const double*, double*) {
   return 0;
 }
 

@@ -26,11 +26,32 @@ std::size_t add_links(double k, std::size_t n, const std::uint32_t* a, const std
 // per link as add_links, stored as (fx, fy, -fx, -fy) at pull[4 i], four per
 // step (AVX2); nothing is summed. Sets `unordered` if any fx or fy is NaN
 // (leaves it otherwise). Returns how many links it did.
-// Four links per step: (fx, fy) at slots + slot_a[i] and (-fx, -fy) at
-// slots + slot_b[i]; xa and xb are twice the ends' mass indices.
-std::size_t pulls_avx2(double k, std::size_t n, const std::uint32_t* xa, const std::uint32_t* xb,
-                       const double* rest, const double* xy, double* slots, const std::uint32_t* slot_a,
-                       const std::uint32_t* slot_b);
+// Four links per step, n a multiple of four: (fx, fy) at slots + slot_a[i]
+// and (-fx, -fy) at slots + slot_b[i]; xa and xb are twice the ends' mass
+// indices.
+void pulls_avx2(double k, std::size_t n, const std::uint32_t* xa, const std::uint32_t* xb, const double* rest,
+                const double* xy, double* slots, const std::uint32_t* slot_a, const std::uint32_t* slot_b);
+
+// pulls_avx2 with three shortcuts, for k >= 0: the force is k * e instead of
+// |k * e| with the sign of e, and neither a link at rest nor one of zero
+// length is masked out, only its division by zero (per_length = 0). Where
+// this pull is not NaN, it is pulls_avx2's, or both are zeros (of either
+// sign: a link at rest, or ends too close for dx * dx to be non-zero). A sum
+// starts at +0.0 and is never -0.0 (round to nearest gives -0.0 only for
+// -0.0 + -0.0), so adding a zero of either sign never changes it. And a pull
+// that is NaN here makes its mass's sum NaN, so when no sum is NaN these
+// pulls summed give pulls_avx2's sums bit for bit; when one is, the caller
+// redoes the frame with pulls_avx2. Where pulls_avx2's pull is NaN this one
+// is too (the same division and products of the same values).
+void quick_pulls_avx2(double k, std::size_t n, const std::uint32_t* xa, const std::uint32_t* xb, const double* rest,
+                      const double* xy, double* slots, const std::uint32_t* slot_a, const std::uint32_t* slot_b);
+
+// out[i] = rest[i] * (1 + wave_amplitude * amplitude[i] * (sin_w cos_phase[i] +
+// cos_w sin_phase[i])), muscle_length's operations in its order, four
+// muscles per step; returns how many it did.
+std::size_t muscle_rests_avx2(std::size_t n, double sin_w, double cos_w, double wave_amplitude,
+                              const double* amplitude, const double* sin_phase, const double* cos_phase,
+                              const double* rest, double* out);
 
 // Every mass's sum of its slots (link_forces_sum_order), two masses per
 // 256-bit add; false if a sum is NaN.

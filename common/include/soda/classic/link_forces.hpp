@@ -37,8 +37,9 @@ struct link_forces_sum_order {
   };
   std::vector<run> runs;
   std::vector<std::uint32_t> mass;  // two per pair, in run order; no_mass for an empty lane
-  // Per link (springs then muscles): the offset in doubles of (fx, fy) in the
-  // slots for its a end, and of (-fx, -fy) for its b end.
+  // Per link (springs then muscles, then the padding links_ ends with): the
+  // offset in doubles of (fx, fy) in the slots for its a end, and of (-fx,
+  // -fy) for its b end. A padding link's go to two doubles no sum reads.
   std::vector<std::uint32_t> slot_a, slot_b;
   // Per slot (two doubles): for a b end's, the offset of its link's a end
   // slot, which holds (fx, fy) itself; no_mass for an a end's or an unused one.
@@ -59,19 +60,24 @@ class link_forces {
  private:
   struct link_set {
     std::vector<std::uint32_t> a, b;
-    std::vector<std::uint32_t> xa, xb;  // 2 a and 2 b: where each end's (x, y) is in xy_
     std::vector<double> rest;
   };
   using sum_order = link_forces_sum_order;
   void add(double k, const link_set& s, const double* rest);
-  void pulls(double k, const link_set& s, const double* rest, const std::uint32_t* slot_a,
-             const std::uint32_t* slot_b, double* slots) const;
+  void pulls(double k, const sum_order& order, double* slots, bool exact) const;
   bool sum(body& b, const sum_order& order, const double* slots) const;
   void sum_exactly(body& b, const sum_order& order, const double* slots) const;
 
-  link_set springs_, muscles_;
+  link_set springs_, muscles_;  // for add()
+  // Springs then muscles, padded with links from mass 0 to itself to a
+  // multiple of four: twice the ends' indices (where their (x, y) is in xy_),
+  // and the rest lengths, the muscles' of this frame.
+  struct {
+    std::vector<std::uint32_t> xa, xb;
+    std::vector<double> rest;
+    std::size_t count = 0;  // without the padding
+  } links_;
   std::vector<double> muscle_amplitude_, muscle_sin_phase_, muscle_cos_phase_;
-  std::vector<double> muscle_rest_;  // of this frame
   std::vector<double> xy_, axy_;     // positions and sums, x and y of each mass side by side
   bool wide_ = false;                // eight links per step (link_forces_wide.hpp)
   std::vector<double> slots_[2];     // the pulls, laid out by sums_[springs_first]

@@ -37,14 +37,10 @@ inline void move_one(body& b, std::size_t i, double f, double g) {
   b.set_y(i, py);
 }
 
-}  // namespace
-
-void move_masses(body& b) {
-  b.bounds.reset();
+// The masses from i on, two per step with SSE2, then one by one.
+void move_rest(body& b, std::size_t i) {
   const double f = b.friction, g = b.gravity;
   const std::size_t n = b.size();
-  std::size_t i = wide::available() ? wide::move_masses(b) : 0;
-  if (wide::avx2_available()) i = wide::move_masses_avx2(b, i);
 #ifdef __SSE2__
   double *x = b.x.data(), *y = b.y.data(), *vx = b.vx.data(), *vy = b.vy.data();
   double *old_x = b.old_x.data(), *old_y = b.old_y.data(), *old_vx = b.old_vx.data(), *old_vy = b.old_vy.data();
@@ -118,6 +114,16 @@ void move_masses(body& b) {
     move_one(b, i, f, g);
     b.bounds.grow(b.x[i], b.y[i]);
   }
+}
+
+}  // namespace
+
+void move_masses(body& b) {
+  b.bounds.reset();
+  const std::size_t n = b.size();
+  std::size_t i = wide::available() ? wide::move_masses(b) : 0;
+  if (wide::avx2_available()) i = wide::move_masses_avx2(b, i);
+  if (i < n) move_rest(b, i);
   if (b.bounds.left == 0.0 || b.bounds.right == 0.0) {
     box in_order;
     for (std::size_t k = 0; k < n; ++k) in_order.grow(b.x[k], b.y[k]);

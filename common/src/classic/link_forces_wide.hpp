@@ -5,7 +5,8 @@
 // (one sqrt and one division per link), whose throughput per lane is about
 // four times the SSE2 one on the machine the benchmarks ran on.
 // Four links per step with AVX2 for CPUs without AVX-512F, where link_forces
-// stores each link's pull and sums per mass afterwards. Callers check
+// stores each link's pull in its ends' slots and sums per mass afterwards,
+// two masses per 256-bit add. Callers check
 // wide::available() or wide::avx2_available() (wide.hpp) first.
 #pragma once
 
@@ -22,12 +23,10 @@ namespace soda::classic::wide {
 std::size_t add_links(double k, std::size_t n, const std::uint32_t* a, const std::uint32_t* b,
                       const double* rest, const double* xy, double* f);
 
-// The pulls (fx, fy) of links 0 .. 4*floor(n/4) - 1, with the same numbers
-// per link as add_links, stored as (fx, fy, -fx, -fy) at pull[4 i], four per
-// step (AVX2); nothing is summed. Sets `unordered` if any fx or fy is NaN
-// (leaves it otherwise). Returns how many links it did.
-// Four links per step, n a multiple of four: (fx, fy) at slots + slot_a[i]
-// and (-fx, -fy) at slots + slot_b[i]; xa and xb are twice the ends' mass
+// The pulls (fx, fy) of links 0 .. n - 1, n a multiple of four, with the
+// same numbers per link as add_links, four per step (AVX2); nothing is
+// summed: (fx, fy) goes to slots + slot_a[i] and (-fx, -fy) to slots +
+// slot_b[i] (link_forces_sum_order). xa and xb are twice the ends' mass
 // indices.
 void pulls_avx2(double k, std::size_t n, const std::uint32_t* xa, const std::uint32_t* xb, const double* rest,
                 const double* xy, double* slots, const std::uint32_t* slot_a, const std::uint32_t* slot_b);

@@ -39,6 +39,9 @@
 #include "soda/model_hash.hpp"
 #include "soda/model_xml.hpp"
 #include "soda/replay.hpp"
+#include "storage/accounts.hpp"
+#include "storage/models.hpp"
+#include "utc_time.hpp"
 
 namespace {
 
@@ -89,11 +92,13 @@ struct bench_server {
     spdlog::set_level(spdlog::level::warn);
     app = std::make_unique<soda::server::app>(c);
     const auto m = soda::load_model(xml).value();
-    const auto owner = app->store().create_account("bench", "not a token's hash").value();
-    const auto stored = app->store().insert_model(
-        {owner.id, "preview", xml, soda::canonical_hash(m), static_cast<int>(m.masses.size()),
-         static_cast<int>(m.springs.size()), static_cast<int>(m.muscles.size())},
-        std::nullopt);
+    namespace storage = soda::server::storage;
+    const auto owner =
+        app->database().write(storage::accounts::create, std::string("bench"), std::string("not a token's hash")).value();
+    const storage::new_model nm{owner.id, "preview", xml, soda::canonical_hash(m), static_cast<int>(m.masses.size()),
+                                static_cast<int>(m.springs.size()), static_cast<int>(m.muscles.size())};
+    const auto stored = app->database().write(storage::models::insert, nm, std::nullopt,
+                                              c.ladder_settings.prior(), soda::server::utc_now());
     stored_id = std::get<soda::server::storage::model_record>(stored).id;
     thread = std::thread([this] { app->run(false); });
   }

@@ -1,7 +1,7 @@
 // libFuzzer target: arbitrary bytes as an HTTP/1.1 request, through the
 // server's own request handling, in-process: Beast's request parser (with the
 // server's body and header limits), the real router and http::api over a real
-// store on a temporary SQLite file, and the reply serialised as it would be
+// database on a temporary SQLite file, and the reply serialised as it would be
 // written to the socket.
 //
 // A finding is anything that escapes: an exception out of api::handle or
@@ -46,8 +46,12 @@
 #include "soda/model_hash.hpp"
 #include "soda/model_xml.hpp"
 #include "soda/utf8.hpp"
-#include "storage/store.hpp"
+#include "storage/accounts.hpp"
+#include "storage/bouts.hpp"
+#include "storage/database.hpp"
+#include "storage/models.hpp"
 #include "tokens.hpp"
+#include "utc_time.hpp"
 
 namespace {
 
@@ -64,7 +68,7 @@ namespace srv = soda::server;
 struct harness {
   std::filesystem::path dir;
   srv::config settings;
-  srv::storage::store store;
+  std::unique_ptr<srv::storage::database> db;
   srv::metrics stats;
   srv::ladder::ladder_cache ladder;
   srv::ladder::ladder_service ladder_facts;
@@ -100,15 +104,15 @@ struct harness {
   harness()
       : dir(make_dir()),
         settings(make_config(dir)),
-        store(settings.database, settings.ladder_settings),
+        db(srv::storage::database::open(settings.database)),
         stats(http::api::route_names()),
-        ladder(store),
-        ladder_facts(store, ladder, {std::string(srv::bouts::engine_version), false, {}, {}}),
-        models(store),
-        pool(store, models, stats, {1, false, 0}, nullptr),
+        ladder(*db, settings.ladder_settings.placement_matches),
+        ladder_facts(*db, settings.ladder_settings, ladder, {std::string(srv::bouts::engine_version), false, {}, {}}),
+        models(*db),
+        pool(*db, models, stats, {1, false, 0, 3}, nullptr),
         replay_cache(1 << 20),
         replay_queue({1, 16, 10}),  // never started: the store has no finished bout to replay
-        replays(store, models, replay_queue, replay_cache),
+        replays(*db, models, replay_queue, replay_cache),
         // Room for no job: a preview or an evaluation that passes every check
         // is refused 503 busy inline, so each request is answered before
         // LLVMFuzzerTestOneInput returns.
@@ -116,27 +120,29 @@ struct harness {
         evaluate_queue({1, 0, 10}),
         sandbox(models, preview_queue, evaluate_queue),
         imports(settings.imports),  // no --import-hosts: imports are refused before any fetch
-        live(ioc, store, replays, stats, {4, 16}),
-        api({settings, store, ladder, pool, replays, stats, live, ladder_facts, imports, sandbox}) {
-    const auto account = store.create_account("fuzzer", srv::token_hash("sst_fuzz"));
+        live(ioc, *db, replays, stats, {4, 16}),
+        api({settings, *db, ladder, pool, replays, stats, live, ladder_facts, imports, sandbox}) {
+    namespace storage = srv::storage;
+    const auto account =
+        db->write(storage::accounts::create, std::string("fuzzer"), srv::token_hash("sst_fuzz"));
     const std::string xml = SODA_FUZZ_SEED_MODEL;
     std::ifstream in(xml, std::ios::binary);
     std::stringstream text;
     text << in.rdbuf();
     const auto loaded = soda::load_model(text.str());
     if (!account || !loaded) violated("the harness could not seed its store", xml);
-    const auto seeded = store.insert_model(
-        {account->id, "seed", text.str(), soda::canonical_hash(*loaded),
-         static_cast<int>(loaded->masses.size()), static_cast<int>(loaded->springs.size()),
-         static_cast<int>(loaded->muscles.size())},
-        std::nullopt);
+    const storage::new_model nm{account->id, "seed", text.str(), soda::canonical_hash(*loaded),
+                                static_cast<int>(loaded->masses.size()), static_cast<int>(loaded->springs.size()),
+                                static_cast<int>(loaded->muscles.size())};
+    const auto seeded =
+        db->write(storage::models::insert, nm, std::nullopt, settings.ladder_settings.prior(), srv::utc_now());
     const auto& m = std::get<srv::storage::model_record>(seeded);
     srv::storage::bout_spec spec;
-    spec.kind = "challenge";
-    spec.ruleset = "arena";
+    spec.kind = storage::bout_kind::challenge;
+    spec.ruleset = soda::ruleset::arena;
     spec.left_id = m.id;
     spec.right_id = m.id;
-    store.enqueue_bout(spec, srv::storage::priority_challenge);
+    db->write(storage::bouts::insert, storage::new_bout{spec, storage::priority_challenge}, srv::utc_now_text());
     ladder_facts.start();
   }
   ~harness() {

@@ -40,19 +40,23 @@ add_library(sodasumo_server_lib STATIC
   src/tokens.cpp
   src/rating/rating_fit.cpp
   src/storage/database.cpp
+  src/storage/sql/sqlite_connection.cpp
   src/storage/sql_functions.cpp
-  src/storage/store.cpp
-  src/storage/store_leagues.cpp
-  src/storage/store_budgets.cpp
-  src/storage/store_ladder.cpp
-  src/storage/store_family.cpp
+  src/storage/kinds.cpp
+  src/storage/accounts.cpp
+  src/storage/models.cpp
+  src/storage/bouts.cpp
+  src/storage/pairings.cpp
+  src/storage/leagues.cpp
   src/ladder/matchmaker.cpp
   src/ladder/ladder_cache.cpp
   src/ladder/ladder_service.cpp
+  src/ladder/match_completion.cpp
   src/leagues/round_robin.cpp
   src/leagues/standings.cpp
-  src/leagues/utc_time.cpp
+  src/utc_time.cpp
   src/leagues/league_scheduler.cpp
+  src/leagues/season_machine.cpp
   src/bouts/model_cache.cpp
   src/bouts/bout_runner.cpp
   src/bouts/worker_pool.cpp

@@ -58,6 +58,8 @@ if(SODA_BUILD_SERVER)
     server/live_test.cpp
     server/server_fixture.cpp
     server/rating_test.cpp
+    server/sql_connection_test.cpp
+    server/season_machine_test.cpp
     server/store_test.cpp
     server/ladder_store_test.cpp
     server/ladder_api_test.cpp

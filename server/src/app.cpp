@@ -11,11 +11,16 @@
 #include "bouts/bout_runner.hpp"
 #include "http/handler_guard.hpp"
 #include "http/in_flight.hpp"
+#include "ladder/match_completion.hpp"
 #include "soda/model_hash.hpp"
 #include "soda/model_xml.hpp"
 #include "soda/utf8.hpp"
 #include "soda/vector_kernels.hpp"
+#include "storage/accounts.hpp"
+#include "storage/bouts.hpp"
+#include "storage/models.hpp"
 #include "tokens.hpp"
+#include "utc_time.hpp"
 
 namespace soda::server {
 
@@ -76,32 +81,32 @@ http::edge_settings edge_settings_for(const config& c, const file_limit& files) 
 app::app(config c)
     : config_(std::move(c)),
       files_(raise_file_limit()),
-      store_(config_.database, config_.ladder_settings),
+      db_(storage::database::open(config_.database)),
       metrics_(http::api::route_names()),
-      ladder_(store_),
-      ladder_service_(store_, ladder_, ladder_service_settings(config_)),
-      models_(store_),
-      pool_(store_, models_, metrics_,
-            {config_.resolved_workers(), true, 0},
+      ladder_(*db_, config_.ladder_settings.placement_matches),
+      ladder_service_(*db_, config_.ladder_settings, ladder_, ladder_service_settings(config_)),
+      models_(*db_),
+      pool_(*db_, models_, metrics_,
+            {config_.resolved_workers(), true, 0, config_.ladder_settings.max_attempts},
             [this](const storage::bout_record& bout, bool match_completed) {
               // A fact, or a failed attempt: refit (here, on the worker).
-              if (bout.match_id && (match_completed || bout.status == "failed")) {
+              if (bout.match_id && (match_completed || bout.status == storage::bout_status::failed)) {
                 ladder_service_.match_settled(*bout.match_id);
               }
               live_.on_stored(bout);
-              if (bout.spec.kind == "league") leagues_.notify();
+              if (bout.spec.kind == storage::bout_kind::league) leagues_.notify();
             }),
-      leagues_(store_, [this] { pool_.wake(); }),
+      leagues_(*db_, [this] { pool_.wake(); }),
       replay_cache_(config_.replay_cache_bytes),
       replay_queue_({config_.replay_workers, config_.replay_queue, 10}),
-      replays_(store_, models_, replay_queue_, replay_cache_),
+      replays_(*db_, models_, replay_queue_, replay_cache_),
       preview_queue_({config_.preview_workers, config_.preview_queue, 0}),
       evaluate_queue_({config_.evaluate_workers, config_.evaluate_queue, 10}),
       sandbox_(models_, preview_queue_, evaluate_queue_),
       ioc_(config_.resolved_io_threads()),
       imports_(config_.imports),
-      live_(ioc_, store_, replays_, metrics_, {config_.max_live_bouts, config_.max_viewers}),
-      api_({config_, store_, ladder_, pool_, replays_, metrics_, live_, ladder_service_, imports_,
+      live_(ioc_, *db_, replays_, metrics_, {config_.max_live_bouts, config_.max_viewers}),
+      api_({config_, *db_, ladder_, pool_, replays_, metrics_, live_, ladder_service_, imports_,
             sandbox_}),
       edge_(edge_settings_for(config_, files_)),
       signals_(ioc_),
@@ -109,7 +114,7 @@ app::app(config c)
   pool_.set_broadcaster(&live_);
   ladder_.set_progress_source([this] { return ladder_service_.progress_json(); });
   pool_.set_ladder_booker([this](int pending) { return ladder_service_.book(pending); });
-  store_.set_synchronous_full(config_.synchronous_full);
+  db_->set_synchronous_full(config_.synchronous_full);
   if (config_.admin_token_from_argv) {
     spdlog::warn("the admin token was given with --admin-token, which any local user can read in "
                  "ps; use --admin-token-file or SODASUMO_ADMIN_TOKEN");
@@ -117,11 +122,12 @@ app::app(config c)
   spdlog::info("open files: soft limit {} (was {}), hard limit {}; at most {} connections, {} per address",
                files_.now, files_.before, files_.hard < 0 ? std::string("unlimited") : std::to_string(files_.hard),
                connection_cap(files_, config_.max_connections), config_.max_connections_per_address);
-  for (const auto id : store_.fail_crashed_bouts(config_.max_bout_attempts)) {
+  for (const auto id :
+       ladder::fail_crashed_bouts(*db_, config_.max_bout_attempts, config_.ladder_settings.max_attempts)) {
     spdlog::error("bout {} crashed the server {} times: failed, not requeued", id,
                   config_.max_bout_attempts);
   }
-  if (const int n = store_.requeue_running(); n > 0) {
+  if (const int n = db_->write(storage::bouts::requeue_running); n > 0) {
     spdlog::info("{} bouts left running by the last process are back in the queue", n);
   }
   if (!config_.seed_models.empty()) seed(config_.seed_models);
@@ -159,8 +165,8 @@ void app::seed(const std::string& folder) {
   }
   if (ec) throw std::runtime_error("cannot read the seed folder " + folder + ": " + ec.message());
   std::sort(files.begin(), files.end());
-  auto house = store_.account_by_name("house");
-  if (!house) house = store_.create_account("house", token_hash(new_token()));
+  auto house = db_->read(storage::accounts::by_name, std::string("house"));
+  if (!house) house = db_->write(storage::accounts::create, std::string("house"), token_hash(new_token()));
   int added = 0;
   for (const auto& path : files) {
     std::ifstream in(path, std::ios::binary);
@@ -179,8 +185,10 @@ void app::seed(const std::string& folder) {
                          static_cast<int>(loaded->masses.size()),
                          static_cast<int>(loaded->springs.size()),
                          static_cast<int>(loaded->muscles.size())};
-    if (store_.model_by_hash(m.hash)) continue;
-    if (std::holds_alternative<storage::model_record>(store_.insert_model(m, std::nullopt))) ++added;
+    if (db_->read(storage::models::by_hash, m.hash)) continue;
+    const auto inserted = db_->write(storage::models::insert, m, std::nullopt,
+                                     config_.ladder_settings.prior(), utc_now());
+    if (std::holds_alternative<storage::model_record>(inserted)) ++added;
   }
   spdlog::info("seed: {} of {} models in {} were new", added, files.size(), folder);
 }
@@ -205,7 +213,7 @@ int app::run(bool handle_signals) {
   spdlog::info("sodasumo-server listening on {}:{} ({} workers, {} IO threads, {} ladder, {} kernels)",
                listener_->local_endpoint().address().to_string(), port_,
                config_.resolved_workers(), config_.resolved_io_threads(),
-               config_.ladder_settings.ruleset, vector_kernels_in_use());
+               to_string(config_.ladder_settings.ruleset), vector_kernels_in_use());
   // An exception out of a callback outside any request (a timer, a posted
   // job) would end the thread that ran it, and with it the process: log it,
   // count it, and rejoin (Asio allows run() again after a handler threw).

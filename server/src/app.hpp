@@ -34,7 +34,7 @@
 #include "leagues/league_scheduler.hpp"
 #include "live/live_service.hpp"
 #include "metrics.hpp"
-#include "storage/store.hpp"
+#include "storage/database.hpp"
 
 namespace soda::server {
 
@@ -53,7 +53,7 @@ class app {
   // Starts a graceful stop; safe from any thread, more than once.
   void stop();
 
-  storage::store& store() { return store_; }
+  storage::database& database() { return *db_; }
 
  private:
   void seed(const std::string& folder);
@@ -61,7 +61,7 @@ class app {
 
   config config_;
   file_limit files_;  // raised before anything opens a file
-  storage::store store_;
+  std::unique_ptr<storage::database> db_;
   metrics metrics_;
   ladder::ladder_cache ladder_;
   ladder::ladder_service ladder_service_;

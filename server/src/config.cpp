@@ -46,6 +46,7 @@ std::optional<config> parse_config(int argc, const char* const* argv, int& exit_
   std::string port_file;
   int quota_minutes = 60;
   int request_timeout = 30;
+  std::string ruleset(to_string(c.ladder_settings.ruleset));
   app.add_option("--listen", c.listen, "Address and port to listen on (port 0: any free port)")
       ->envname("SODASUMO_LISTEN")
       ->capture_default_str();
@@ -78,7 +79,7 @@ std::optional<config> parse_config(int argc, const char* const* argv, int& exit_
   app.add_flag("!--no-ladder", c.ladder, "Do not schedule ladder matches")
       ->envname("SODASUMO_NO_LADDER");
   app.add_option("--port-file", port_file, "Write the port the server listens on to this file");
-  app.add_option("--ruleset", c.ladder_settings.ruleset, "Rule set of ladder bouts")
+  app.add_option("--ruleset", ruleset, "Rule set of ladder bouts")
       ->envname("SODASUMO_RULESET")
       ->check(CLI::IsMember({"classic", "arena"}))
       ->capture_default_str();
@@ -308,6 +309,7 @@ std::optional<config> parse_config(int argc, const char* const* argv, int& exit_
   c.synchronous_full = synchronous == "full";
   c.vector_kernels = *parse_vector_kernels(kernels);
   c.upload_quota.window = std::chrono::minutes(quota_minutes);
+  c.ladder_settings.ruleset = *parse_ruleset(ruleset);
   c.request_timeout = std::chrono::seconds(request_timeout);
   exit_code = 0;
   return c;

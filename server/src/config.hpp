@@ -10,7 +10,8 @@
 
 #include "import/import_settings.hpp"
 #include "soda/vector_kernels.hpp"
-#include "storage/store.hpp"
+#include "ladder/ladder_settings.hpp"
+#include "storage/models.hpp"
 
 namespace soda::server {
 
@@ -28,7 +29,7 @@ struct config {
   std::optional<std::string> port_file;  // write the bound port here once listening
   soda::vector_kernels vector_kernels = soda::vector_kernels::widest;
 
-  storage::ladder_settings ladder_settings;
+  ladder::ladder_settings ladder_settings;
   storage::upload_quota upload_quota;
   int max_queued_challenges = 20;  // per account, queued or running
   int max_live_bouts = 64;         // broadcast at once (docs/live.md)

@@ -1,7 +1,17 @@
 #include "json_views.hpp"
 
+#include <string>
+
 namespace soda::server {
 namespace {
+
+// An enum as the API spells it (nlohmann would print its number).
+template <class E>
+std::string word(E e) {
+  using soda::to_string;
+  using storage::to_string;
+  return std::string(to_string(e));
+}
 
 template <class T>
 nlohmann::json or_null(const std::optional<T>& v) {
@@ -54,7 +64,7 @@ nlohmann::json bout_json(const storage::bout_record& b) {
     nlohmann::json contact = nullptr;
     if (r.contact_frame) contact = {{"frame", *r.contact_frame}, {"x", r.contact_x.value_or(0)}};
     result = {{"score", r.score},
-              {"winner", r.winner},
+              {"winner", word(r.winner)},
               {"frames", r.frames},
               {"contact", contact},
               {"trajectory_hash", r.trajectory_hash},
@@ -69,16 +79,16 @@ nlohmann::json bout_json(const storage::bout_record& b) {
               {"tunnelled", r.tunnelled}};
   }
   return {{"id", b.id},
-          {"kind", b.spec.kind},
+          {"kind", word(b.spec.kind)},
           {"match", or_null(b.match_id)},
           {"leg", or_null(b.leg)},
-          {"status", b.status},
+          {"status", word(b.status)},
           {"live", b.spec.live},
           {"left", {{"id", b.spec.left_id}, {"name", b.left_name}}},
           {"right", {{"id", b.spec.right_id}, {"name", b.right_name}}},
-          {"ruleset", b.spec.ruleset},
+          {"ruleset", word(b.spec.ruleset)},
           {"seconds", b.spec.seconds},
-          {"directions", {{"left", b.spec.left_dir}, {"right", b.spec.right_dir}}},
+          {"directions", {{"left", word(b.spec.left_dir)}, {"right", word(b.spec.right_dir)}}},
           {"created", b.created},
           {"started", or_null(b.started)},
           {"finished", or_null(b.finished)},
@@ -91,7 +101,7 @@ nlohmann::json match_json(const storage::match_record& m, storage::row_id perspe
   const bool is_a = m.a_id == perspective;
   const auto outcome = m.outcome ? (is_a ? *m.outcome : 1 - *m.outcome) : -1.0;
   return {{"id", m.id},
-          {"kind", m.kind},
+          {"kind", word(m.kind)},
           {"opponent", is_a ? m.b_id : m.a_id},
           {"result", outcome == 1 ? "win" : outcome == 0.5 ? "draw" : outcome == 0 ? "loss" : "none"},
           {"points", m.a_points ? nlohmann::json(is_a ? *m.a_points : -*m.a_points) : nullptr},

@@ -11,6 +11,7 @@
 
 #include "http/handler_guard.hpp"
 #include "http/request_parsing.hpp"
+#include "storage/sql/sqlite_connection.hpp"
 #include "storage/sql_functions.hpp"
 
 namespace {
@@ -126,19 +127,20 @@ TEST_F(GuardTest, ABugIsA500AndCounted) {
             std::string::npos);
 }
 
-TEST_F(GuardTest, SqliteBusyIsA503) {
-  SQLite::Database db(":memory:", SQLite::OPEN_READWRITE);
-  guard(req, stats, sink(), [](responder) {
-    throw SQLite::Exception("database is locked", SQLITE_BUSY);
-  });
+TEST_F(GuardTest, DatabaseBusyIsA503) {
+  using soda::server::storage::sql::error;
+  using soda::server::storage::sql::error_kind;
+  using soda::server::storage::sql::translate;
+  guard(req, stats, sink(), [](responder) { throw error(error_kind::busy, "database is locked"); });
   EXPECT_EQ(answered.value_or(0), 503u);
+  // SQLite's locked, as the SQLite connection translates it.
   guard(req, stats, sink(), [](responder) {
-    throw SQLite::Exception("database table is locked", SQLITE_LOCKED);
+    throw translate(SQLite::Exception("database table is locked", SQLITE_LOCKED));
   });
   EXPECT_EQ(answered.value_or(0), 503u);
   EXPECT_NE(rendered().find("sodasumo_handler_errors_total{source=\"http\",kind=\"busy\"} 2"),
             std::string::npos);
-  guard(req, stats, sink(), [](responder) { throw SQLite::Exception("constraint", SQLITE_CONSTRAINT); });
+  guard(req, stats, sink(), [](responder) { throw error(error_kind::constraint, "constraint"); });
   EXPECT_EQ(answered.value_or(0), 500u);
 }
 

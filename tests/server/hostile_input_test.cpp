@@ -319,22 +319,20 @@ TEST(StoredNames, NamesThatAreNotUtf8AreRepairedOnStart) {
   {
     // As a server before migration 0004 left it: schema 3, and raw bytes
     // stored by the edges that did not check them.
-    auto raw = soda::server::storage::open_database(path.string(),
-                                              soda::server::storage::embedded_migrations().first(3));
-    raw.exec("INSERT INTO accounts(id, name, token_hash) VALUES (1, 'carol', X'00')");
-    SQLite::Statement m(raw,
-                        "INSERT INTO models(id, owner_id, name, xml, canonical_hash, masses, springs, "
-                        "muscles, rating, deviation, volatility) "
-                        "VALUES (1, 1, CAST(X'636166E9' AS TEXT), ?, '0123456789abcdef0123456789abcdef', 1, 1, 1, 1500, 350, 0.06)");  // "caf\xe9"
-    m.bind(1, xml);
-    m.exec();
-    SQLite::Statement l(raw,
-                        "INSERT INTO leagues(owner_id, name, ruleset, seconds, start_at, round_interval, "
-                        "recurrence, max_entries, series_id) "
-                        "VALUES (1, CAST(X'4C696761C0AF' AS TEXT), 'arena', 60, ?, 3600, 'none', 16, 1)");  // "Liga" and an overlong '/'
-    l.bind(1, "2099-01-01T00:00:00.000Z");
-    l.exec();
-    ASSERT_EQ(soda::server::storage::schema_version(raw), 3);
+    auto raw = soda::server::storage::database::open(
+        path.string(), soda::server::storage::embedded_migrations().first(3));
+    raw->write([&](soda::server::storage::sql::transaction& t) {
+      t.run("INSERT INTO accounts(id, name, token_hash) VALUES (1, 'carol', X'00')");
+      t.run("INSERT INTO models(id, owner_id, name, xml, canonical_hash, masses, springs, "
+            "muscles, rating, deviation, volatility) "
+            "VALUES (1, 1, CAST(X'636166E9' AS TEXT), ?, '0123456789abcdef0123456789abcdef', 1, 1, 1, 1500, 350, 0.06)",  // "caf\xe9"
+            {xml});
+      t.run("INSERT INTO leagues(owner_id, name, ruleset, seconds, start_at, round_interval, "
+            "recurrence, max_entries, series_id) "
+            "VALUES (1, CAST(X'4C696761C0AF' AS TEXT), 'arena', 60, ?, 3600, 'none', 16, 1)",  // "Liga" and an overlong '/'
+            {std::string("2099-01-01T00:00:00.000Z")});
+    });
+    ASSERT_EQ(raw->schema_version(), 3);
   }
   auto c = test_config(path);
   c.ladder = false;

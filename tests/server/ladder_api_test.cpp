@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "server_fixture.hpp"
+#include "storage/bouts.hpp"
 
 namespace {
 
@@ -14,8 +15,11 @@ using namespace soda::test;
 
 int ladder_bouts(soda::server::app& app) {
   int n = 0;
-  for (const auto& b : app.store().bouts(std::nullopt, 0, 10000)) {
-    if (b.spec.kind == "ladder" || b.spec.kind == "placement") ++n;
+  for (const auto& b : app.database().read(soda::server::storage::bouts::list, std::nullopt, 0, 10000)) {
+    if (b.spec.kind == soda::server::storage::bout_kind::ladder ||
+        b.spec.kind == soda::server::storage::bout_kind::placement) {
+      ++n;
+    }
   }
   return n;
 }
@@ -47,7 +51,7 @@ TEST(LadderApi, ASmallLadderPlaysEachPairingOnceThenGoesIdle) {
   // And no more, however long it waits.
   std::this_thread::sleep_for(std::chrono::seconds(3));
   EXPECT_EQ(ladder_bouts(srv.app()), 20);
-  EXPECT_EQ(srv.app().store().queue_depth(), 0);
+  EXPECT_EQ(srv.app().database().read(soda::server::storage::bouts::queue_depth), 0);
 
   const auto ladder = http_get(port, "/api/ladder").json();
   EXPECT_EQ(ladder["total"], 5);

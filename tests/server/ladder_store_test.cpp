@@ -15,12 +15,13 @@
 #include "store_fixture.hpp"
 #include "storage/database.hpp"
 #include "storage/migrations.hpp"
-#include "storage/store.hpp"
 
 namespace {
 
 using namespace soda::server::storage;
 namespace ladder = soda::server::ladder;
+
+using store = soda::test::test_store;
 
 struct LadderStoreTest : soda::test::store_fixture {
   static void add_models(store& s, int n) {
@@ -81,7 +82,7 @@ TEST_F(LadderStoreTest, APairingIsBookedOnceEvenByRawSql) {
 }
 
 TEST_F(LadderStoreTest, AFailingPairingIsRetriedUpToTheLimitThenCountsAsNothing) {
-  ladder_settings ls;
+  ladder::ladder_settings ls;
   ls.max_attempts = 3;
   store s(db, ls);
   add_models(s, 2);
@@ -94,7 +95,7 @@ TEST_F(LadderStoreTest, AFailingPairingIsRetriedUpToTheLimitThenCountsAsNothing)
     const auto state = s.load_ladder();
     ASSERT_EQ(state.pairings.size(), 1u);
     EXPECT_EQ(state.pairings[0].attempts, attempt);
-    EXPECT_EQ(state.pairings[0].status, attempt < 3 ? "open" : "failed");
+    EXPECT_EQ(state.pairings[0].status, attempt < 3 ? pairing_status::open : pairing_status::failed);
   }
   EXPECT_FALSE(s.book_pairing(1, 2, false, "e"));
   EXPECT_TRUE(s.load_ladder().facts.empty());
@@ -103,8 +104,8 @@ TEST_F(LadderStoreTest, AFailingPairingIsRetriedUpToTheLimitThenCountsAsNothing)
 TEST_F(LadderStoreTest, TheServiceFitsFactsAndGoesIdleWhenTheRoundRobinIsDone) {
   store s(db, {});
   add_models(s, 5);
-  ladder::ladder_cache cache(s);
-  ladder::ladder_service service(s, cache, {"e", true, {}, {}});
+  ladder::ladder_cache cache(*s.db, s.settings.placement_matches);
+  ladder::ladder_service service(*s.db, s.settings, cache, {"e", true, {}, {}});
   service.start();
   EXPECT_FALSE(service.idle());
   int booked = 0, bouts = 0;
@@ -159,15 +160,15 @@ TEST_F(LadderStoreTest, FactsOfAnOlderEngineShowAsStaleUntilReplayed) {
   {
     store s(db, {});
     add_models(s, 3);
-    ladder::ladder_cache cache(s);
-    ladder::ladder_service service(s, cache, {"engine/1", true, {}, {}});
+    ladder::ladder_cache cache(*s.db, s.settings.placement_matches);
+    ladder::ladder_service service(*s.db, s.settings, cache, {"engine/1", true, {}, {}});
     service.start();
     while (service.book(1)) play_all(s, "engine/1", &service);
     EXPECT_EQ(service.progress_json()["pairings_played"], 3);
   }
   store s(db, {});
-  ladder::ladder_cache cache(s);
-  ladder::ladder_service service(s, cache, {"engine/2", true, {}, {}});
+  ladder::ladder_cache cache(*s.db, s.settings.placement_matches);
+  ladder::ladder_service service(*s.db, s.settings, cache, {"engine/2", true, {}, {}});
   service.start();
   auto progress = service.progress_json();
   EXPECT_EQ(progress["pairings_played"], 0);
@@ -195,7 +196,14 @@ TEST_F(LadderStoreTest, FactsOfAnOlderEngineShowAsStaleUntilReplayed) {
 
 TEST_F(LadderStoreTest, AnOldDatabaseCollapsesRepeatsToOneFactAndReportsDisagreements) {
   {
-    auto raw = open_database(db, embedded_migrations().first(3));
+    // As a server before migration 0005 left it.
+    const auto old = database::open(db, embedded_migrations().first(3));
+    struct {
+      database& d;
+      void exec(const std::string& statement) {
+        d.write([&](sql::transaction& t) { t.run(statement); });
+      }
+    } raw{*old};
     raw.exec("INSERT INTO accounts(id, name, token_hash) VALUES (1, 'house', x'00')");
     for (int i = 1; i <= 3; ++i) {
       raw.exec("INSERT INTO models(id, owner_id, name, xml, canonical_hash, masses, springs, muscles, "
@@ -232,8 +240,8 @@ TEST_F(LadderStoreTest, AnOldDatabaseCollapsesRepeatsToOneFactAndReportsDisagree
   auto sink = std::make_shared<spdlog::sinks::ostream_sink_mt>(log);
   spdlog::default_logger()->sinks().push_back(sink);
   store s(db, {});
-  ladder::ladder_cache cache(s);
-  ladder::ladder_service service(s, cache, {"e", true, {}, {}});
+  ladder::ladder_cache cache(*s.db, s.settings.placement_matches);
+  ladder::ladder_service service(*s.db, s.settings, cache, {"e", true, {}, {}});
   service.start();
   spdlog::default_logger()->sinks().pop_back();
 

@@ -14,7 +14,7 @@
 #include <SQLiteCpp/Database.h>
 #include <SQLiteCpp/Statement.h>
 
-#include "leagues/utc_time.hpp"
+#include "utc_time.hpp"
 #include "server_fixture.hpp"
 
 namespace {
@@ -43,7 +43,7 @@ TEST(LeagueCrash, AKilledServerResumesTheSeasonAndPlaysNoFixtureTwice) {
                        std::chrono::seconds(3);
     const auto c = http_post(server.port(), "/api/leagues",
                              json{{"name", "crash"}, {"seconds", 2}, {"round_interval", 2},
-                                  {"start_at", soda::server::leagues::format_utc(start)}}
+                                  {"start_at", soda::server::format_utc(start)}}
                                  .dump(),
                              bearer(token));
     ASSERT_EQ(c.status, 201u) << c.body;

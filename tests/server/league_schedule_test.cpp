@@ -7,11 +7,13 @@
 
 #include "leagues/round_robin.hpp"
 #include "leagues/standings.hpp"
-#include "leagues/utc_time.hpp"
+#include "utc_time.hpp"
 
 namespace {
 
 using namespace soda::server::leagues;
+using soda::server::format_utc;
+using soda::server::parse_utc;
 
 TEST(LeagueSchedule, EveryOrderedPairOnceNobodyTwiceInARound) {
   for (int n = 2; n <= 8; ++n) {
@@ -58,11 +60,11 @@ std::vector<std::int64_t> order(const std::vector<standing>& table) {
 }
 
 bout_result win(std::int64_t winner, std::int64_t loser, int by = 10) {
-  return {winner, loser, by, "left"};
+  return {winner, loser, by, soda::winner::left};
 }
 
 TEST(LeagueStandings, PointsAreThreeForAWinOneForADraw) {
-  const auto t = compute_standings({1, 2, 3}, {win(1, 2), {2, 3, 0, "draw"}, {3, 1, -5, "right"}});
+  const auto t = compute_standings({1, 2, 3}, {win(1, 2), {2, 3, 0, soda::winner::draw}, {3, 1, -5, soda::winner::right}});
   ASSERT_EQ(t.size(), 3u);
   // 2 and 3 tie on everything but the score difference: -10 against -5.
   EXPECT_EQ(order(t), (std::vector<std::int64_t>{1, 3, 2}));
@@ -82,7 +84,7 @@ TEST(LeagueStandings, HeadToHeadBeatsSonnebornBergerAndId) {
   // 1 and 2 have 3 points each; 1's win was against the strong 3 (more
   // Sonneborn-Berger), but 2 beat 1.
   const auto t = compute_standings({1, 2, 3, 4},
-                                   {win(2, 1), win(1, 3), win(3, 4), {4, 3, -10, "right"}});
+                                   {win(2, 1), win(1, 3), win(3, 4), {4, 3, -10, soda::winner::right}});
   EXPECT_EQ(order(t), (std::vector<std::int64_t>{3, 2, 1, 4}));
   EXPECT_EQ(t[1].points, t[2].points);
   EXPECT_EQ(t[1].head_to_head, 3);
@@ -95,7 +97,7 @@ TEST(LeagueStandings, SonnebornBergerBeatsScoreDifference) {
   // 1 and 2 draw each other (equal head-to-head) and have 4 points each; 2
   // beat 3 (6 points), 1 beat 4 (0 points) by far more.
   const auto t = compute_standings(
-      {1, 2, 3, 4}, {{1, 2, 0, "draw"}, win(2, 3, 1), win(1, 4, 50), win(3, 4), {4, 3, -10, "right"}});
+      {1, 2, 3, 4}, {{1, 2, 0, soda::winner::draw}, win(2, 3, 1), win(1, 4, 50), win(3, 4), {4, 3, -10, soda::winner::right}});
   EXPECT_EQ(order(t), (std::vector<std::int64_t>{3, 2, 1, 4}));
   EXPECT_EQ(t[1].points, t[2].points);
   EXPECT_EQ(t[1].head_to_head, t[2].head_to_head);
@@ -112,7 +114,7 @@ TEST(LeagueStandings, ScoreDifferenceThenLowerId) {
   EXPECT_EQ(t[0].score_difference, 20);
   EXPECT_EQ(t[1].score_difference, -20);
   // Nothing tells them apart: the lower id first.
-  const auto d = compute_standings({7, 3}, {{7, 3, 0, "draw"}, {3, 7, 0, "draw"}});
+  const auto d = compute_standings({7, 3}, {{7, 3, 0, soda::winner::draw}, {3, 7, 0, soda::winner::draw}});
   EXPECT_EQ(order(d), (std::vector<std::int64_t>{3, 7}));
   // Entrants without a result still have a row; strangers are ignored.
   const auto e = compute_standings({5, 6}, {win(8, 9)});

@@ -10,7 +10,7 @@
 #include <set>
 #include <tuple>
 
-#include "leagues/utc_time.hpp"
+#include "utc_time.hpp"
 #include "server_fixture.hpp"
 
 namespace {
@@ -21,7 +21,7 @@ using nlohmann::json;
 std::string in_seconds(int s) {
   const auto t = std::chrono::floor<std::chrono::milliseconds>(std::chrono::system_clock::now()) +
                  std::chrono::seconds(s);
-  return soda::server::leagues::format_utc(t);
+  return soda::server::format_utc(t);
 }
 
 struct LeagueTest : ::testing::Test {
@@ -223,8 +223,8 @@ TEST_F(LeagueTest, ARecurringLeagueOpensItsNextSeasonWithTheSameEntries) {
   EXPECT_EQ(next["previous"], id);
   EXPECT_EQ(next["series"], id);
   EXPECT_EQ(next["recurrence"], "daily");
-  const auto start1 = soda::server::leagues::parse_utc(first["start_at"].get<std::string>());
-  const auto start2 = soda::server::leagues::parse_utc(next["start_at"].get<std::string>());
+  const auto start1 = soda::server::parse_utc(first["start_at"].get<std::string>());
+  const auto start2 = soda::server::parse_utc(next["start_at"].get<std::string>());
   ASSERT_TRUE(start1 && start2);
   EXPECT_EQ(*start2 - *start1, std::chrono::hours(24));
   ASSERT_EQ(next["entries"].size(), 2u);
@@ -255,8 +255,8 @@ TEST_F(LeagueTest, TooFewEntriesCancelTheSeasonAndARecurringOneStillGoesOn) {
   const auto n = league(next.get<std::int64_t>());
   EXPECT_EQ(n["status"], "open");
   EXPECT_EQ(n["entries"].size(), 1u);
-  const auto s1 = soda::server::leagues::parse_utc(league(w)["start_at"].get<std::string>());
-  const auto s2 = soda::server::leagues::parse_utc(n["start_at"].get<std::string>());
+  const auto s1 = soda::server::parse_utc(league(w)["start_at"].get<std::string>());
+  const auto s2 = soda::server::parse_utc(n["start_at"].get<std::string>());
   EXPECT_EQ(*s2 - *s1, std::chrono::hours(24 * 7));
 }
 

@@ -6,7 +6,6 @@
 
 #include "store_fixture.hpp"
 #include "storage/database.hpp"
-#include "storage/store.hpp"
 #include "tokens.hpp"
 
 namespace {
@@ -14,12 +13,13 @@ namespace {
 using namespace soda::server::storage;
 
 using StoreTest = soda::test::store_fixture;
+using store = soda::test::test_store;
 
 TEST_F(StoreTest, MigratesToTheNewestVersionOnceAndRefusesANewerFile) {
-  { store s(db, {}); }
+  EXPECT_EQ(database::open(db)->schema_version(), embedded_migrations().back().version);
   {
     SQLite::Database raw(db, SQLite::OPEN_READWRITE);
-    EXPECT_EQ(schema_version(raw), embedded_migrations().back().version);
+    EXPECT_EQ(raw.execAndGet("PRAGMA user_version").getInt(), embedded_migrations().back().version);
     EXPECT_EQ(raw.execAndGet("PRAGMA journal_mode").getString(), "wal");
     raw.exec("PRAGMA user_version = 999");
   }
@@ -99,7 +99,9 @@ TEST_F(StoreTest, RunningBoutsGoBackToTheQueueAfterACrash) {
     store s(db, {});
     const auto a = s.create_account("alice", "h");
     s.insert_model(fake_model(a->id, 1), std::nullopt);
-    s.enqueue_bout({"challenge", 1, 1, "arena", 5, "auto", "auto", a->id}, priority_challenge);
+    s.enqueue_bout({bout_kind::challenge, 1, 1, soda::ruleset::arena, 5, soda::direction::automatic,
+                    soda::direction::automatic, a->id},
+                   priority_challenge);
     ASSERT_TRUE(s.claim_next_bout());
     EXPECT_FALSE(s.claim_next_bout());
   }

@@ -1,7 +1,5 @@
 #include "bouts/bout_runner.hpp"
 
-#include <stdexcept>
-
 #include <fmt/format.h>
 
 namespace soda::server::bouts {
@@ -9,14 +7,10 @@ namespace soda::server::bouts {
 soda::bout_settings settings_for(const storage::bout_spec& spec, const cached_model& left,
                                  const cached_model& right) {
   soda::bout_settings s;
-  const auto rules = parse_ruleset(spec.ruleset);
-  const auto l = parse_direction(spec.left_dir);
-  const auto r = parse_direction(spec.right_dir);
-  if (!rules || !l || !r) throw std::invalid_argument("the bout's settings are not understood");
-  s.rules = *rules;
+  s.rules = spec.ruleset;
   s.seconds = spec.seconds;
-  s.left = *l;
-  s.right = *r;
+  s.left = spec.left_dir;
+  s.right = spec.right_dir;
   s.left_natural = left.natural_direction;
   s.right_natural = right.natural_direction;
   return s;
@@ -27,7 +21,7 @@ std::string hash_hex(std::uint64_t h) { return fmt::format("{:016x}", h); }
 storage::stored_result to_stored(const soda::bout_result& r) {
   storage::stored_result s;
   s.score = r.score;
-  s.winner = std::string(to_string(r.result));
+  s.winner = r.result;
   s.frames = r.frames;
   if (r.contact) {
     s.contact_frame = r.contact->frame;

@@ -1,5 +1,5 @@
 // Turning a stored bout into an engine call and the engine's result into what
-// the store keeps. Pure functions over values, so the worker pool and the
+// storage keeps. Pure functions over values, so the worker pool and the
 // replay regeneration play a bout from its row in exactly the same way.
 #pragma once
 
@@ -17,7 +17,6 @@ namespace soda::server::bouts {
 // stored bout replays only on the engine version that played it.
 inline constexpr std::string_view engine_version = "sodasumo-engine/1";
 
-// Throws std::invalid_argument on a ruleset or direction name the engine does not know.
 soda::bout_settings settings_for(const storage::bout_spec& spec, const cached_model& left,
                                  const cached_model& right);
 

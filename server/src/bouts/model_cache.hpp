@@ -11,7 +11,8 @@
 #include <unordered_map>
 
 #include "soda/model.hpp"
-#include "storage/store.hpp"
+#include "storage/database.hpp"
+#include "storage/records.hpp"
 
 namespace soda::server::bouts {
 
@@ -22,12 +23,12 @@ struct cached_model {
 
 class model_cache {
  public:
-  explicit model_cache(storage::store& store) : store_(store) {}
+  explicit model_cache(storage::database& db) : db_(db) {}
   // Throws std::runtime_error if the model is missing or its XML no longer loads.
   std::shared_ptr<const cached_model> get(storage::row_id id);
 
  private:
-  storage::store& store_;
+  storage::database& db_;
   std::mutex mutex_;
   std::unordered_map<storage::row_id, std::shared_ptr<const cached_model>> entries_;
 };

@@ -4,6 +4,7 @@
 
 #include "bouts/bout_runner.hpp"
 #include "soda/replay.hpp"
+#include "storage/bouts.hpp"
 
 namespace soda::server::bouts {
 namespace {
@@ -36,11 +37,11 @@ class cancellable_recorder : public soda::frame_sink {
 
 void replay_service::fetch(storage::row_id id, std::function<void(replay_outcome)> done) {
   if (auto hit = cache_.find(id)) return done({std::move(hit), std::nullopt, {}});
-  auto bout = store_.bout(id);
+  auto bout = db_.read(storage::bouts::find, id);
   if (!bout) return done({nullptr, replay_failure::not_found, "there is no bout " + std::to_string(id)});
-  if (bout->status != "done") {
+  if (bout->status != storage::bout_status::done) {
     return done({nullptr, replay_failure::not_finished,
-                 "bout " + std::to_string(id) + " is " + bout->status + ", so it has no replay"});
+                 "bout " + std::to_string(id) + " is " + std::string(storage::to_string(bout->status)) + ", so it has no replay"});
   }
   if (bout->engine_version != engine_version) {
     return done({nullptr, replay_failure::engine_changed,

@@ -26,7 +26,8 @@
 #include "bouts/model_cache.hpp"
 #include "bouts/replay_cache.hpp"
 #include "bouts/replay_queue.hpp"
-#include "storage/store.hpp"
+#include "storage/database.hpp"
+#include "storage/records.hpp"
 
 namespace soda::server::bouts {
 
@@ -49,9 +50,9 @@ struct replay_outcome {
 
 class replay_service {
  public:
-  replay_service(storage::store& store, model_cache& models, replay_queue& queue,
+  replay_service(storage::database& db, model_cache& models, replay_queue& queue,
                  replay_cache& cache)
-      : store_(store), models_(models), queue_(queue), cache_(cache) {}
+      : db_(db), models_(models), queue_(queue), cache_(cache) {}
 
   // Calls `done` exactly once: inline when the answer needs no replay thread
   // (cached, refused), else from a replay thread or the stopping thread.
@@ -65,7 +66,7 @@ class replay_service {
   // Hands `out` to every request waiting for the bout, and forgets them.
   void answer(storage::row_id id, const replay_outcome& out);
 
-  storage::store& store_;
+  storage::database& db_;
   model_cache& models_;
   replay_queue& queue_;
   replay_cache& cache_;

@@ -5,6 +5,9 @@
 #include <spdlog/spdlog.h>
 
 #include "bouts/bout_runner.hpp"
+#include "ladder/match_completion.hpp"
+#include "storage/bouts.hpp"
+#include "utc_time.hpp"
 
 namespace soda::server::bouts {
 
@@ -29,9 +32,9 @@ void run_guarded(metrics& stats, const char* doing, F&& f) {
 
 }  // namespace
 
-worker_pool::worker_pool(storage::store& store, model_cache& models, metrics& m,
+worker_pool::worker_pool(storage::database& db, model_cache& models, metrics& m,
                          pool_settings settings, result_listener on_result)
-    : store_(store),
+    : db_(db),
       models_(models),
       metrics_(m),
       settings_(settings),
@@ -119,7 +122,9 @@ void worker_pool::work() {
 
 bool worker_pool::run_one_bout() {
   const bool live_ok = broadcaster_ != nullptr && broadcaster_->has_room();
-  auto bout = store_.claim_next_bout(live_ok);
+  auto bout = db_.write([live_ok](storage::sql::transaction& t) {
+    return storage::bouts::claim_next(t, live_ok, utc_now_text());
+  });
   if (!bout) return false;
   ++running_;
   const auto started = std::chrono::steady_clock::now();
@@ -159,28 +164,28 @@ void worker_pool::settle(storage::bout_record bout, std::optional<storage::store
   bool match_completed = false;
   try {
     if (stored) {
-      const auto outcome = store_.finish_bout(bout.id, *stored, std::string(engine_version));
+      const auto outcome = ladder::finish_bout(db_, bout.id, *stored, std::string(engine_version));
       if (outcome) {
         done = true;
         match_completed = outcome->match_completed.has_value();
-        bout.status = "done";
+        bout.status = storage::bout_status::done;
         bout.result = stored;
       } else {
         spdlog::warn("bout {}: finished elsewhere; this result was not stored", bout.id);
       }
     } else {
       spdlog::error("bout {} failed: {}", bout.id, error);
-      store_.fail_bout(bout.id, error);
-      bout.status = "failed";
+      ladder::fail_bout(db_, bout.id, error, settings_.pairing_attempts);
+      bout.status = storage::bout_status::failed;
       bout.error = error;
     }
   } catch (const std::exception& e) {
     spdlog::error("bout {}: cannot store its result: {}", bout.id, e.what());
     return;
   }
-  metrics_.record_bout(bout.spec.kind, done, wall, bout.spec.seconds);
-  spdlog::debug("bout {} ({} {} v {}) {} in {:.1f} ms", bout.id, bout.spec.kind, bout.left_name,
-                bout.right_name, bout.status, wall.count() * 1e3);
+  metrics_.record_bout(storage::to_string(bout.spec.kind), done, wall, bout.spec.seconds);
+  spdlog::debug("bout {} ({} {} v {}) {} in {:.1f} ms", bout.id, storage::to_string(bout.spec.kind),
+                bout.left_name, bout.right_name, storage::to_string(bout.status), wall.count() * 1e3);
   if (on_result_) run_guarded(metrics_, "result listener", [&] { on_result_(bout, match_completed); });
 }
 

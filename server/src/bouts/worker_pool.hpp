@@ -1,6 +1,6 @@
 // The threads that play bouts. IO threads never do: they enqueue rows or post
 // jobs here. Each worker loops: run a posted job (storing a broadcast bout's
-// result) if there is one, else claim the next queued bout from the store (by
+// result) if there is one, else claim the next queued bout (by
 // priority, then id), play it and write its result; with nothing queued, ask
 // the ladder to book matches; with nothing to book, sleep until woken (an
 // upload, a retirement, a challenge), checking the queue once a second
@@ -10,7 +10,7 @@
 //
 // stop() lets every worker finish the bout in its hands, so a graceful stop
 // never loses work; a bout interrupted by a crash goes back to the queue when
-// the next process starts (store::requeue_running).
+// the next process starts (storage::bouts::requeue_running).
 #pragma once
 
 #include <atomic>
@@ -27,7 +27,8 @@
 #include "bouts/broadcaster.hpp"
 #include "bouts/model_cache.hpp"
 #include "metrics.hpp"
-#include "storage/store.hpp"
+#include "storage/database.hpp"
+#include "storage/records.hpp"
 
 namespace soda::server::bouts {
 
@@ -35,6 +36,7 @@ struct pool_settings {
   int threads = 1;
   bool ladder = true;  // book ladder matches when idle
   int pending_ladder_matches = 0;  // 0: 2 per thread
+  int pairing_attempts = 3;        // a failed leg's pairing: matches booked before it fails
 };
 
 class worker_pool {
@@ -42,7 +44,7 @@ class worker_pool {
   // Called on the worker thread after a bout's result is stored.
   using result_listener = std::function<void(const storage::bout_record&, bool match_completed)>;
 
-  worker_pool(storage::store& store, model_cache& models, metrics& m, pool_settings settings,
+  worker_pool(storage::database& db, model_cache& models, metrics& m, pool_settings settings,
               result_listener on_result);
   ~worker_pool();
   worker_pool(const worker_pool&) = delete;
@@ -71,7 +73,7 @@ class worker_pool {
   void settle(storage::bout_record bout, std::optional<storage::stored_result> stored,
               std::string error, std::chrono::duration<double> wall);
 
-  storage::store& store_;
+  storage::database& db_;
   model_cache& models_;
   metrics& metrics_;
   pool_settings settings_;

@@ -1,4 +1,5 @@
 #include "http/api.hpp"
+#include "storage/accounts.hpp"
 
 #include "http/handler_guard.hpp"
 #include "soda/utf8.hpp"
@@ -160,7 +161,7 @@ std::optional<identity> api::authenticate_token(std::string_view token) const {
     who.admin = true;
     return who;
   }
-  who.account = s_.store.account_by_token(token_hash(token));
+  who.account = s_.db.read(storage::accounts::by_token, token_hash(token));
   if (!who.account) return std::nullopt;
   return who;
 }

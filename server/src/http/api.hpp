@@ -1,6 +1,6 @@
 // The REST API (docs/openapi.yaml): the route table and its handlers. Handlers
 // run on IO threads and do only quick work there: parse, validate, read or
-// write the store, answer. Anything CPU-bound (replays) goes to the worker
+// write the database, answer. Anything CPU-bound (replays) goes to the worker
 // pool, which answers through the responder when it is done.
 #pragma once
 
@@ -21,7 +21,8 @@
 #include "ladder/ladder_service.hpp"
 #include "live/live_service.hpp"
 #include "metrics.hpp"
-#include "storage/store.hpp"
+#include "storage/database.hpp"
+#include "storage/records.hpp"
 
 namespace soda::server::import {
 class import_service;
@@ -31,7 +32,7 @@ namespace soda::server::http {
 
 struct services {
   const config& settings;
-  storage::store& store;
+  storage::database& db;
   ladder::ladder_cache& ladder;
   bouts::worker_pool& pool;
   bouts::replay_service& replays;

@@ -2,6 +2,8 @@
 #include "http/api.hpp"
 #include "http/request_parsing.hpp"
 #include "json_views.hpp"
+#include "storage/accounts.hpp"
+#include "storage/models.hpp"
 #include "tokens.hpp"
 
 namespace soda::server::http {
@@ -27,7 +29,7 @@ void api::create_account(const request& req, const route_match&, responder respo
                                {{"where", "name"}}));
   }
   const auto token = new_token();
-  const auto created = s_.store.create_account(name, token_hash(token));
+  const auto created = s_.db.write(storage::accounts::create, name, token_hash(token));
   if (!created) {
     return respond(error_reply(req, status::conflict, "name_taken",
                                "the account name '" + name + "' is taken", {{"where", "name"}}));
@@ -45,7 +47,7 @@ void api::me(const request& req, const route_match&, responder respond) const {
   }
   auto out = account_json(*who->account);
   out["admin"] = false;
-  out["models"] = s_.store.model_count(who->account->id);
+  out["models"] = s_.db.read(storage::models::count, who->account->id);
   respond(json_reply(req, beast_http::status::ok, out));
 }
 

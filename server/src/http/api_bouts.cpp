@@ -6,6 +6,9 @@
 #include "json_views.hpp"
 #include "soda/bout.hpp"
 #include "soda/ruleset.hpp"
+#include "storage/bouts.hpp"
+#include "storage/models.hpp"
+#include "utc_time.hpp"
 
 namespace soda::server::http {
 namespace {
@@ -29,14 +32,14 @@ void api::create_bout(const request& req, const route_match&, responder respond)
   }
   const auto& body = *parsed;
   storage::bout_spec spec;
-  spec.kind = "challenge";
+  spec.kind = storage::bout_kind::challenge;
   spec.ruleset = s_.settings.ladder_settings.ruleset;
   if (who->account) spec.requested_by = who->account->id;
   for (const char* side : {"left", "right"}) {
     const auto field = model_id_field(body, side);
     if (!field) return respond(bad_field(req, field.error().where, field.error().message));
     const auto id = *field;
-    const auto model = s_.store.model(id);
+    const auto model = s_.db.read(storage::models::find, id);
     if (!model) {
       return respond(error_reply(req, status::not_found, "not_found",
                                  "there is no model " + std::to_string(id), {{"where", side}}));
@@ -48,10 +51,9 @@ void api::create_bout(const request& req, const route_match&, responder respond)
     (std::string_view(side) == "left" ? spec.left_id : spec.right_id) = id;
   }
   if (auto it = body.find("ruleset"); it != body.end()) {
-    if (!it->is_string() || !parse_ruleset(it->get<std::string>())) {
-      return respond(bad_field(req, "ruleset", "ruleset must be \"classic\" or \"arena\""));
-    }
-    spec.ruleset = it->get<std::string>();
+    const auto rules = it->is_string() ? parse_ruleset(it->get<std::string>()) : std::nullopt;
+    if (!rules) return respond(bad_field(req, "ruleset", "ruleset must be \"classic\" or \"arena\""));
+    spec.ruleset = *rules;
   }
   const auto seconds = int_field(body, "seconds", 1, max_bout_seconds);
   if (!seconds) return respond(bad_field(req, seconds.error().where, seconds.error().message));
@@ -63,18 +65,20 @@ void api::create_bout(const request& req, const route_match&, responder respond)
     for (const char* side : {"left", "right"}) {
       const auto d = it->find(side);
       if (d == it->end()) continue;
-      if (!d->is_string() || !parse_direction(d->get<std::string>())) {
+      const auto dir = d->is_string() ? parse_direction(d->get<std::string>()) : std::nullopt;
+      if (!dir) {
         return respond(bad_field(req, std::string("directions.") + side,
                                  "a direction is as-saved, inverted, mirrored or auto"));
       }
-      (std::string_view(side) == "left" ? spec.left_dir : spec.right_dir) = d->get<std::string>();
+      (std::string_view(side) == "left" ? spec.left_dir : spec.right_dir) = *dir;
     }
   }
   if (auto it = body.find("live"); it != body.end()) {
     if (!it->is_boolean()) return respond(bad_field(req, "live", "live must be true or false"));
     spec.live = it->get<bool>();
   }
-  const auto id = s_.store.enqueue_challenge(spec, s_.settings.max_queued_challenges);
+  const auto id = s_.db.write(storage::bouts::insert_within, storage::new_bout{spec, storage::priority_challenge},
+                              s_.settings.max_queued_challenges, utc_now_text());
   if (!id) {
     auto res = error_response(req, status::too_many_requests, "rate_limited",
                               "this account already has " +
@@ -93,7 +97,7 @@ void api::create_bout(const request& req, const route_match&, responder respond)
 
 void api::get_bout(const request& req, const route_match& m, responder respond) const {
   const auto id = parse_id(m.params.at(0));
-  const auto bout = id ? s_.store.bout(*id) : std::nullopt;
+  const auto bout = id ? s_.db.read(storage::bouts::find, *id) : std::nullopt;
   if (!bout) {
     return respond(error_reply(req, status::not_found, "not_found",
                                "there is no bout " + m.params.at(0)));
@@ -116,7 +120,7 @@ void api::list_bouts(const request& req, const route_match& m, responder respond
     if (!model) return respond(bad_field(req, "model", "model must be a model id"));
   }
   nlohmann::json list = nlohmann::json::array();
-  for (const auto& b : s_.store.bouts(model, page->offset, page->limit)) list.push_back(bout_json(b));
+  for (const auto& b : s_.db.read(storage::bouts::list, model, page->offset, page->limit)) list.push_back(bout_json(b));
   respond(json_reply(req, status::ok, nlohmann::json{{"bouts", std::move(list)}}));
 }
 

@@ -13,6 +13,7 @@
 #include "soda/model_hash.hpp"
 #include "soda/model_xml.hpp"
 #include "soda/ruleset.hpp"
+#include "storage/models.hpp"
 
 namespace soda::server::http {
 namespace {
@@ -62,11 +63,11 @@ tl::expected<int, bad_parameter> int_param(const std::map<std::string, std::stri
 }
 
 // A stored model's id in query parameter `name`: 400 if malformed, 404 if unknown.
-tl::expected<storage::row_id, reply> stored_model_param(const request& req, storage::store& store,
+tl::expected<storage::row_id, reply> stored_model_param(const request& req, storage::database& db,
                                                         const std::string& name, const std::string& text) {
   const auto id = parse_id(text);
   if (!id) return tl::unexpected(bad_parameter_reply(req, name, name + " must be a model id"));
-  if (!store.model(*id)) {
+  if (!db.read(storage::models::find, *id)) {
     return tl::unexpected(error_reply(req, status::not_found, "not_found",
                                       "there is no model " + text, {{"where", name}}));
   }
@@ -96,7 +97,7 @@ void api::validate_model(const request& req, const route_match&, responder respo
     return respond(json_reply(req, status::ok, nlohmann::json{{"valid", false}, {"error", error}}));
   }
   const auto hash = canonical_hash(*loaded);
-  const auto duplicate = s_.store.model_by_hash(hash);
+  const auto duplicate = s_.db.read(storage::models::by_hash, hash);
   // No natural direction: it costs a 60 s solo run, which POST /api/preview
   // does on a sandbox thread (X-Soda-Natural-Direction); this route only parses.
   respond(json_reply(req, status::ok,
@@ -142,7 +143,7 @@ void api::preview(const request& req, const route_match& m, responder respond) c
     if (!req.body().empty()) {
       return respond(bad_parameter_reply(req, "body", "send model=ID or the model's XML as the body, not both"));
     }
-    auto id = stored_model_param(req, s_.store, "model", it->second);
+    auto id = stored_model_param(req, s_.db, "model", it->second);
     if (!id) return respond(std::move(id.error()));
     job.model_id = *id;
   } else {
@@ -156,7 +157,7 @@ void api::preview(const request& req, const route_match& m, responder respond) c
     job.model = std::make_shared<const soda::model>(std::move(*loaded));
   }
   if (auto it = query->find("opponent"); it != query->end()) {
-    auto id = stored_model_param(req, s_.store, "opponent", it->second);
+    auto id = stored_model_param(req, s_.db, "opponent", it->second);
     if (!id) return respond(std::move(id.error()));
     job.opponent_id = *id;
   }

@@ -8,6 +8,7 @@
 #include "soda/model_hash.hpp"
 #include "soda/model_xml.hpp"
 #include "soda/ruleset.hpp"
+#include "storage/models.hpp"
 
 namespace soda::server::http {
 namespace {
@@ -84,7 +85,7 @@ void api::evaluate(const request& req, const route_match&, responder respond) co
       return respond(bad_field(req, at, at + " must be a model id"));
     }
     const auto id = o.get<std::int64_t>();
-    if (!s_.store.model(id)) {
+    if (!s_.db.read(storage::models::find, id)) {
       return respond(error_reply(req, status::not_found, "not_found",
                                  "there is no model " + std::to_string(id), {{"where", at}}));
     }

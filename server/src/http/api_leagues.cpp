@@ -10,8 +10,10 @@
 #include "http/request_parsing.hpp"
 #include "json_text.hpp"
 #include "leagues/standings.hpp"
-#include "leagues/utc_time.hpp"
+#include "utc_time.hpp"
 #include "soda/ruleset.hpp"
+#include "storage/leagues.hpp"
+#include "storage/models.hpp"
 
 namespace soda::server::http {
 namespace {
@@ -35,6 +37,14 @@ reply bad_field(const request& req, std::string where, std::string message) {
                      {{"where", std::move(where)}});
 }
 
+// An enum as the API spells it (json would print its number).
+template <class E>
+std::string word(E e) {
+  using soda::to_string;
+  using storage::to_string;
+  return std::string(to_string(e));
+}
+
 template <class T>
 json or_null(const std::optional<T>& v) {
   return v ? json(*v) : json(nullptr);
@@ -44,14 +54,14 @@ json league_json(const storage::league_record& l) {
   return {{"id", l.id},
           {"name", l.name},
           {"owner", {{"id", l.owner_id}, {"name", l.owner_name}}},
-          {"ruleset", l.ruleset},
+          {"ruleset", word(l.ruleset)},
           {"seconds", l.seconds},
           {"start_at", l.start_at},
           {"round_interval", l.round_interval},
-          {"recurrence", l.recurrence},
+          {"recurrence", word(l.recurrence)},
           {"max_entries", l.max_entries},
           {"entry_count", l.entries},
-          {"status", l.status},
+          {"status", word(l.status)},
           {"reason", or_null(l.reason)},
           {"season", l.season},
           {"series", l.series_id},
@@ -73,18 +83,18 @@ json entry_json(const storage::league_entry& e) {
           {"retired", e.retired}};
 }
 
-bool finished(const std::optional<std::string>& bout_status) {
-  return bout_status == "done" || bout_status == "failed";
+bool finished(const std::optional<storage::bout_status>& s) {
+  return s == storage::bout_status::done || s == storage::bout_status::failed;
 }
 
 json fixture_json(const storage::league_fixture& f) {
   json result = nullptr;
-  if (f.score) result = {{"score", *f.score}, {"winner", *f.winner}};
+  if (f.score) result = {{"score", *f.score}, {"winner", word(*f.winner)}};
   return {{"id", f.id},
           {"left", {{"id", f.left_id}, {"name", f.left_name}}},
           {"right", {{"id", f.right_id}, {"name", f.right_name}}},
           {"bout", or_null(f.bout_id)},
-          {"status", f.bout_status.value_or("scheduled")},
+          {"status", f.bout_status ? word(*f.bout_status) : "scheduled"},
           {"result", result}};
 }
 
@@ -170,10 +180,9 @@ void api::create_league(const request& req, const route_match&, responder respon
   l.name = name->get<std::string>();
   l.ruleset = s_.settings.ladder_settings.ruleset;
   if (auto it = body.find("ruleset"); it != body.end()) {
-    if (!it->is_string() || !parse_ruleset(it->get<std::string>())) {
-      return respond(bad_field(req, "ruleset", "ruleset must be \"classic\" or \"arena\""));
-    }
-    l.ruleset = it->get<std::string>();
+    const auto rules = it->is_string() ? parse_ruleset(it->get<std::string>()) : std::nullopt;
+    if (!rules) return respond(bad_field(req, "ruleset", "ruleset must be \"classic\" or \"arena\""));
+    l.ruleset = *rules;
   }
   const auto seconds = int_or(body, "seconds", default_league_seconds, 1, max_league_seconds);
   if (!seconds) {
@@ -183,7 +192,7 @@ void api::create_league(const request& req, const route_match&, responder respon
   l.seconds = *seconds;
   const auto start = body.find("start_at");
   const auto start_at = start != body.end() && start->is_string()
-                            ? leagues::parse_utc(start->get<std::string>())
+                            ? parse_utc(start->get<std::string>())
                             : std::nullopt;
   if (!start_at) {
     return respond(bad_field(req, "start_at",
@@ -191,14 +200,14 @@ void api::create_league(const request& req, const route_match&, responder respon
   }
   // Compared in start_at's milliseconds: a start as far as year 9999 fits them,
   // while the clock's nanoseconds overflow past 2262 (found by fuzz_http_handler).
-  const auto now = std::chrono::time_point_cast<leagues::utc_ms::duration>(std::chrono::system_clock::now());
+  const auto now = std::chrono::time_point_cast<utc_ms::duration>(std::chrono::system_clock::now());
   if (*start_at < now - start_grace) {
     return respond(bad_field(req, "start_at", "start_at is in the past"));
   }
   if (*start_at > now + max_start_ahead) {
     return respond(bad_field(req, "start_at", "start_at is more than a year ahead"));
   }
-  l.start_at = leagues::format_utc(*start_at);
+  l.start_at = format_utc(*start_at);
   const int min_interval = s_.settings.min_round_interval;
   const auto interval = int_or(body, "round_interval",
                                   std::max(default_round_interval, min_interval), min_interval,
@@ -211,11 +220,11 @@ void api::create_league(const request& req, const route_match&, responder respon
   }
   l.round_interval = *interval;
   if (auto it = body.find("recurrence"); it != body.end()) {
-    const auto r = it->is_string() ? it->get<std::string>() : std::string();
-    if (r != "none" && r != "daily" && r != "weekly") {
+    const auto r = it->is_string() ? storage::parse_recurrence(it->get<std::string>()) : std::nullopt;
+    if (!r) {
       return respond(bad_field(req, "recurrence", "recurrence must be \"none\", \"daily\" or \"weekly\""));
     }
-    l.recurrence = r;
+    l.recurrence = *r;
   }
   const auto entries = int_or(body, "max_entries", default_max_entries, min_entries, max_entries);
   if (!entries) {
@@ -224,7 +233,7 @@ void api::create_league(const request& req, const route_match&, responder respon
                                                      std::to_string(max_entries)));
   }
   l.max_entries = *entries;
-  const auto created = s_.store.create_league(l, s_.settings.max_leagues_per_account);
+  const auto created = s_.db.write(storage::leagues::create, l, s_.settings.max_leagues_per_account);
   if (!created) {
     return respond(error_reply(req, status::conflict, "too_many_leagues",
                                "this account already has " +
@@ -241,26 +250,23 @@ void api::list_leagues(const request& req, const route_match& m, responder respo
   if (!query) return respond(bad_field(req, query.error().where, query.error().message));
   const auto page = parse_paging(*query);
   if (!page) return respond(bad_field(req, page.error().where, page.error().message));
-  std::optional<std::string> wanted;
+  std::optional<storage::league_status> wanted;
   if (auto it = query->find("status"); it != query->end()) {
-    const auto& v = it->second;
-    if (v != "open" && v != "running" && v != "done" && v != "cancelled") {
-      return respond(bad_field(req, "status", "status must be open, running, done or cancelled"));
-    }
-    wanted = v;
+    wanted = storage::parse_league_status(it->second);
+    if (!wanted) return respond(bad_field(req, "status", "status must be open, running, done or cancelled"));
   }
   json list = json::array();
-  for (const auto& l : s_.store.leagues(page->offset, page->limit, wanted)) list.push_back(league_json(l));
+  for (const auto& l : s_.db.read(storage::leagues::list, page->offset, page->limit, wanted)) list.push_back(league_json(l));
   respond(json_reply(req, status::ok,
                      json{{"leagues", std::move(list)},
-                          {"total", s_.store.count_leagues(wanted)},
+                          {"total", s_.db.read(storage::leagues::count, wanted)},
                           {"offset", page->offset},
                           {"limit", page->limit}}));
 }
 
 void api::get_league(const request& req, const route_match& m, responder respond) const {
   const auto id = parse_id(m.params.at(0));
-  const auto detail = id ? s_.store.league_with_schedule(*id) : std::nullopt;
+  const auto detail = id ? s_.db.read(storage::leagues::detail, *id) : std::nullopt;
   if (!detail) {
     return respond(error_reply(req, status::not_found, "not_found",
                                "there is no league " + m.params.at(0)));
@@ -282,7 +288,7 @@ void api::enter_league(const request& req, const route_match& m, responder respo
                                "the admin token owns no models; enter with the owner's token"));
   }
   const auto league_id = parse_id(m.params.at(0));
-  if (!league_id || !s_.store.league(*league_id)) {
+  if (!league_id || !s_.db.read(storage::leagues::find, *league_id)) {
     return respond(error_reply(req, status::not_found, "not_found",
                                "there is no league " + m.params.at(0)));
   }
@@ -294,7 +300,7 @@ void api::enter_league(const request& req, const route_match& m, responder respo
   const auto field = model_id_field(*parsed, "model_id");
   if (!field) return respond(bad_field(req, field.error().where, field.error().message));
   const auto model_id = *field;
-  const auto model = s_.store.model(model_id);
+  const auto model = s_.db.read(storage::models::find, model_id);
   if (!model) {
     return respond(error_reply(req, status::not_found, "not_found",
                                "there is no model " + std::to_string(model_id), {{"where", "model_id"}}));
@@ -310,7 +316,7 @@ void api::enter_league(const request& req, const route_match& m, responder respo
                                "model " + std::to_string(model_id) + " is retired",
                                {{"where", "model_id"}}));
   }
-  const auto entered = s_.store.enter_league(*league_id, model_id);
+  const auto entered = s_.db.write(storage::leagues::enter, *league_id, model_id, utc_now_text());
   if (const auto* refusal = std::get_if<storage::league_entry_refusal>(&entered)) {
     using r = storage::league_entry_refusal;
     switch (*refusal) {

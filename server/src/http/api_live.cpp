@@ -4,6 +4,7 @@
 #include "http/api.hpp"
 #include "http/handler_guard.hpp"
 #include "http/request_parsing.hpp"
+#include "storage/bouts.hpp"
 
 namespace soda::server::http {
 namespace {
@@ -69,11 +70,11 @@ std::variant<watch_target, reply> api::check_websocket_target(const request& req
     t.answer_protocol = parse_protocols(req[beast_http::field::sec_websocket_protocol]).sodasumo;
   } else {
     const auto id = parse_id(m.params.at(0));
-    if (!id || !s_.store.bout(*id)) {
+    if (!id || !s_.db.read(storage::bouts::find, *id)) {
       return error_reply(req, status::not_found, "not_found", "there is no bout " + m.params.at(0));
     }
     t.bout = *id;
-    const auto bout = s_.store.bout(*id);
+    const auto bout = s_.db.read(storage::bouts::find, *id);
     const auto offered = parse_protocols(req[beast_http::field::sec_websocket_protocol]);
     t.answer_protocol = offered.sodasumo;
     std::optional<identity> who = authenticate(req);

@@ -5,8 +5,14 @@
 #include "http/request_parsing.hpp"
 #include "json_text.hpp"
 #include "json_views.hpp"
+#include "ladder/match_completion.hpp"
 #include "soda/model_hash.hpp"
 #include "soda/model_xml.hpp"
+#include "storage/accounts.hpp"
+#include "storage/bouts.hpp"
+#include "storage/models.hpp"
+#include "storage/pairings.hpp"
+#include "utc_time.hpp"
 
 namespace soda::server::http {
 namespace {
@@ -71,7 +77,7 @@ void api::accept_model(const request& req, const storage::account& owner, std::s
                                {{"where", "name"}}));
   }
   if (parent) {
-    if (!s_.store.model(*parent)) {
+    if (!s_.db.read(storage::models::find, *parent)) {
       return respond(error_reply(req, status::not_found, "not_found",
                                  "there is no model " + std::to_string(*parent) +
                                      " to be this one's parent",
@@ -85,7 +91,8 @@ void api::accept_model(const request& req, const storage::account& owner, std::s
   nm.springs = static_cast<int>(loaded->springs.size());
   nm.muscles = static_cast<int>(loaded->muscles.size());
 
-  auto outcome = s_.store.insert_model(nm, s_.settings.upload_quota);
+  auto outcome = s_.db.write(storage::models::insert, nm, std::optional(s_.settings.upload_quota),
+                             s_.settings.ladder_settings.prior(), utc_now());
   if (auto* refusal = std::get_if<storage::upload_refusal>(&outcome)) {
     if (const auto* dup = std::get_if<storage::duplicate_model>(refusal)) {
       return respond(error_reply(req, status::conflict, "duplicate_model",
@@ -120,7 +127,7 @@ void api::list_models(const request& req, const route_match& m, responder respon
   if (!page) return respond(bad_parameter_reply(req, page.error()));
   std::optional<storage::row_id> owner;
   if (auto it = query->find("owner"); it != query->end()) {
-    const auto account = s_.store.account_by_name(it->second);
+    const auto account = s_.db.read(storage::accounts::by_name, it->second);
     if (!account) {
       return respond(error_reply(req, status::not_found, "not_found",
                                  "there is no account named '" + it->second + "'",
@@ -129,39 +136,39 @@ void api::list_models(const request& req, const route_match& m, responder respon
     owner = account->id;
   }
   nlohmann::json list = nlohmann::json::array();
-  for (const auto& model : s_.store.models(page->offset, page->limit, owner)) {
+  for (const auto& model : s_.db.read(storage::models::list, page->offset, page->limit, owner)) {
     list.push_back(model_json(model, s_.ladder.rank_of(model.id)));
   }
   respond(json_reply(req, status::ok,
                      nlohmann::json{{"models", std::move(list)},
-                                    {"total", s_.store.count_models(owner)},
+                                    {"total", s_.db.read(storage::models::count, owner)},
                                     {"offset", page->offset},
                                     {"limit", page->limit}}));
 }
 
 void api::get_model(const request& req, const route_match& m, responder respond) const {
   const auto id = parse_id(m.params.at(0));
-  const auto model = id ? s_.store.model(*id) : std::nullopt;
+  const auto model = id ? s_.db.read(storage::models::find, *id) : std::nullopt;
   if (!model) {
     return respond(error_reply(req, status::not_found, "not_found",
                                "there is no model " + m.params.at(0)));
   }
   auto out = model_json(*model, s_.ladder.rank_of(model->id));
   nlohmann::json recent = nlohmann::json::array();
-  for (const auto& b : s_.store.bouts(model->id, 0, 10)) recent.push_back(bout_json(b));
+  for (const auto& b : s_.db.read(storage::bouts::list, model->id, 0, 10)) recent.push_back(bout_json(b));
   out["recent_bouts"] = std::move(recent);
   nlohmann::json history = nlohmann::json::array();
-  for (const auto& match : s_.store.matches_of(model->id, 100)) {
+  for (const auto& match : s_.db.read(storage::pairings::matches_of, model->id, 100)) {
     history.push_back(match_json(match, model->id));
   }
   out["matches_history"] = std::move(history);
-  out["family"] = family_json(s_.store.family_of(model->id, max_family_children));
+  out["family"] = family_json(s_.db.read(storage::models::family_of, model->id, max_family_children));
   respond(json_reply(req, status::ok, out));
 }
 
 void api::get_model_xml(const request& req, const route_match& m, responder respond) const {
   const auto id = parse_id(m.params.at(0));
-  const auto xml = id ? s_.store.model_xml(*id) : std::nullopt;
+  const auto xml = id ? s_.db.read(storage::models::xml, *id) : std::nullopt;
   if (!xml) {
     return respond(error_reply(req, status::not_found, "not_found",
                                "there is no model " + m.params.at(0)));
@@ -181,7 +188,7 @@ void api::retire_model(const request& req, const route_match& m, responder respo
   const auto who = authenticate(req);
   if (!who) return respond(unauthorized_reply(req));
   const auto id = parse_id(m.params.at(0));
-  const auto model = id ? s_.store.model(*id) : std::nullopt;
+  const auto model = id ? s_.db.read(storage::models::find, *id) : std::nullopt;
   if (!model) {
     return respond(error_reply(req, status::not_found, "not_found",
                                "there is no model " + m.params.at(0)));
@@ -191,7 +198,7 @@ void api::retire_model(const request& req, const route_match& m, responder respo
                                "only the owner of model " + std::to_string(model->id) +
                                    " (or the admin) may retire it"));
   }
-  const auto retired = s_.store.retire_model(model->id);
+  const auto retired = ladder::retire_model(s_.db, model->id);
   s_.ladder_facts.models_changed();
   s_.ladder.invalidate();
   s_.pool.wake();

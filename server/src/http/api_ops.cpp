@@ -6,6 +6,7 @@
 
 #include "http/api.hpp"
 #include "openapi_document.hpp"
+#include "storage/bouts.hpp"
 
 namespace soda::server::http {
 namespace {
@@ -34,14 +35,14 @@ void api::healthz(const request& req, const route_match&, responder respond) con
   respond(json_reply(req, stopping ? status::service_unavailable : status::ok,
                      nlohmann::json{{"status", stopping ? "stopping" : "ok"},
                                     {"version", "0.1.0"},
-                                    {"queue", s_.store.queue_depth()},
+                                    {"queue", s_.db.read(storage::bouts::queue_depth)},
                                     {"running", s_.pool.running()},
-                                    {"ruleset", s_.settings.ladder_settings.ruleset}}));
+                                    {"ruleset", std::string(to_string(s_.settings.ladder_settings.ruleset))}}));
 }
 
 void api::get_metrics(const request& req, const route_match&, responder respond) const {
   respond(text_reply(req, status::ok,
-                     s_.stats.render({s_.store.queue_depth(), s_.pool.running()}),
+                     s_.stats.render({s_.db.read(storage::bouts::queue_depth), s_.pool.running()}),
                      "text/plain; version=0.0.4; charset=utf-8"));
 }
 

@@ -3,11 +3,10 @@
 #include <atomic>
 #include <memory>
 
-#include <SQLiteCpp/Exception.h>
 #include <spdlog/spdlog.h>
-#include <sqlite3.h>
 
 #include "soda/utf8.hpp"
+#include "storage/sql/connection.hpp"
 
 namespace soda::server::http {
 namespace {
@@ -53,9 +52,8 @@ struct pending_answer {
 }  // namespace
 
 failure_kind classify(const std::exception& e) {
-  if (const auto* s = dynamic_cast<const SQLite::Exception*>(&e)) {
-    const int code = s->getErrorCode() & 0xff;
-    if (code == SQLITE_BUSY || code == SQLITE_LOCKED) return failure_kind::busy;
+  if (const auto* s = dynamic_cast<const storage::sql::error*>(&e)) {
+    if (s->kind() == storage::sql::error_kind::busy) return failure_kind::busy;
   }
   return failure_kind::internal;
 }

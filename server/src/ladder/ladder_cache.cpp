@@ -4,6 +4,7 @@
 
 #include "json_text.hpp"
 #include "json_views.hpp"
+#include "storage/models.hpp"
 
 namespace soda::server::ladder {
 
@@ -33,7 +34,8 @@ std::shared_ptr<ladder_cache::snapshot> ladder_cache::current() {
   }
   auto s = std::make_shared<snapshot>();
   s->generation = wanted;
-  s->rows = store_.ladder();
+  s->rows = db_.read(storage::models::ladder);
+  for (auto& row : s->rows) row.provisional = row.matches < placement_matches_;
   if (progress_) s->progress = progress_();
   for (std::size_t i = 0; i < s->rows.size(); ++i) {
     s->ranks.emplace(s->rows[i].model_id, static_cast<int>(i) + 1);

@@ -19,13 +19,15 @@
 
 #include <nlohmann/json.hpp>
 
-#include "storage/store.hpp"
+#include "storage/database.hpp"
+#include "storage/records.hpp"
 
 namespace soda::server::ladder {
 
 class ladder_cache {
  public:
-  explicit ladder_cache(storage::store& store) : store_(store) {}
+  // A model is provisional until it has `placement_matches` facts.
+  ladder_cache(storage::database& db, int placement_matches) : db_(db), placement_matches_(placement_matches) {}
   // What each snapshot shows as "progress" (the ladder service's); set
   // before the first page is served.
   void set_progress_source(std::function<nlohmann::json()> source) { progress_ = std::move(source); }
@@ -56,7 +58,8 @@ class ladder_cache {
   std::shared_ptr<snapshot> current();
   static constexpr std::size_t max_cached_pages = 256;
 
-  storage::store& store_;
+  storage::database& db_;
+  int placement_matches_;
   std::function<nlohmann::json()> progress_;
   mutable std::mutex mutex_;      // guards snapshot_ and generation_
   std::mutex rebuild_mutex_;      // one rebuild at a time

@@ -6,6 +6,10 @@
 
 #include <spdlog/spdlog.h>
 
+#include "ladder/match_completion.hpp"
+#include "storage/models.hpp"
+#include "storage/pairings.hpp"
+
 namespace soda::server::ladder {
 namespace {
 
@@ -15,20 +19,21 @@ const char* outcome_word(double score) { return score == 1 ? "win" : score == 0 
 
 }  // namespace
 
-ladder_service::ladder_service(storage::store& store, ladder_cache& cache, service_settings settings)
-    : store_(store), cache_(cache), settings_(std::move(settings)) {}
+ladder_service::ladder_service(storage::database& db, const ladder_settings& ladder, ladder_cache& cache,
+                               service_settings settings)
+    : db_(db), ladder_(ladder), cache_(cache), settings_(std::move(settings)) {}
 
 void ladder_service::start() {
   std::scoped_lock lock(mutex_);
-  if (const int n = store_.void_stale_bookings(settings_.engine_version); n > 0) {
+  if (const int n = void_stale_bookings(db_, settings_.engine_version); n > 0) {
     spdlog::info("ladder: {} matches booked for another engine version were voided", n);
   }
-  if (const int repeats = store_.unlinked_matches(); repeats > 0) {
+  if (const int repeats = db_.read(storage::pairings::unlinked_matches); repeats > 0) {
     spdlog::info("ladder: {} repeated matches from before one-fact-per-pairing are kept readable; "
                  "each pairing counts its first result only",
                  repeats);
   }
-  for (const auto& d : store_.repeat_disagreements()) {
+  for (const auto& d : db_.read(storage::pairings::repeat_disagreements)) {
     spdlog::warn("ladder: pairing {} (models {} and {}) disagreed with itself: the fact gives {} "
                  "match points to {}, the repeat in match {} gives {} (a determinism bug)",
                  d.pairing_id, d.lo_id, d.hi_id, d.fact_points, d.lo_id, d.repeat_match,
@@ -40,7 +45,14 @@ void ladder_service::start() {
 
 void ladder_service::reload(std::optional<row_id> new_match) {
   const auto started = std::chrono::steady_clock::now();
-  state_ = store_.load_ladder();
+  // One read transaction: the models, facts and pairings agree.
+  state_ = db_.read([&](storage::sql::transaction& t) {
+    storage::ladder_state s;
+    s.models = storage::models::active(t);
+    s.facts = storage::pairings::active_facts(t, ladder_.ruleset, ladder_.seconds);
+    s.pairings = storage::pairings::active_pairings(t, ladder_.ruleset, ladder_.seconds);
+    return s;
+  });
   const int n = static_cast<int>(state_.models.size());
 
   // Warm start from the last fit, by model id.
@@ -119,12 +131,12 @@ void ladder_service::reload(std::optional<row_id> new_match) {
     if (p.engine_version != settings_.engine_version) continue;
     const int lo = index_.at(p.lo_id), hi = index_.at(p.hi_id);
     const auto key = ladder_view::pair_key(lo, hi);
-    if (p.status == "booked") {
+    if (p.status == storage::pairing_status::booked) {
       view_.pairs[key] = pairing_state::booked;
       view_.models[static_cast<std::size_t>(lo)].busy = true;
       view_.models[static_cast<std::size_t>(hi)].busy = true;
       ++pending_;
-    } else if (p.status == "failed") {
+    } else if (p.status == storage::pairing_status::failed) {
       view_.pairs[key] = pairing_state::failed;
       ++failed_;
     }
@@ -153,7 +165,10 @@ void ladder_service::reload(std::optional<row_id> new_match) {
       }
     }
   }
-  store_.write_fit(rows, history);
+  db_.write([&](storage::sql::transaction& t) {
+    storage::models::write_fit(t, rows);
+    storage::pairings::add_history(t, history);
+  });
   dirty_ = false;
   const std::chrono::duration<double> took = std::chrono::steady_clock::now() - started;
   stats_ = {n, static_cast<int>(facts.size()), fit_.newton_steps, fit_.cg_iterations, took.count()};
@@ -201,7 +216,7 @@ void ladder_service::fill_history() {
                         warm.uncertainty(static_cast<std::size_t>(me)), x.finished});
     }
   }
-  store_.write_fit({}, points);
+  db_.write(storage::pairings::add_history, std::span<const storage::rating_point>(points));
   spdlog::info("ladder: rating history filled in for {} facts", missing.size());
 }
 
@@ -218,7 +233,7 @@ int ladder_service::book(int pending_target) {
     }
     auto& a = view_.models[static_cast<std::size_t>(pick->first)];
     auto& b = view_.models[static_cast<std::size_t>(pick->second)];
-    const auto match = store_.book_pairing(a.id, b.id, pick->locating, settings_.engine_version);
+    const auto match = book_pairing(db_, ladder_, a.id, b.id, pick->locating, settings_.engine_version);
     // Booked, or refused by the pairing key (booked or played by someone
     // else): either way not this pairing again until the next reload.
     view_.pairs[ladder_view::pair_key(pick->first, pick->second)] = pairing_state::booked;
@@ -272,8 +287,8 @@ nlohmann::json ladder_service::progress_locked() const {
           {"budget", settings_.matchmaking.budget},
           {"provisional_facts", settings_.matchmaking.established_facts},
           {"draw_parameter", std::exp(fit_.log_nu)},
-          {"ruleset", store_.settings().ruleset},
-          {"seconds", store_.settings().seconds},
+          {"ruleset", to_string(ladder_.ruleset)},
+          {"seconds", ladder_.seconds},
           {"engine_version", settings_.engine_version}};
 }
 
@@ -329,7 +344,7 @@ nlohmann::json ladder_service::fact_json(const storage::ladder_fact& f, row_id m
   if (const auto it = index_.find(opponent_id); it != index_.end()) {
     name = state_.models[static_cast<std::size_t>(it->second)].name;
     rating = fit_.rating(static_cast<std::size_t>(it->second));
-  } else if (const auto m = store_.model(opponent_id)) {
+  } else if (const auto m = db_.read(storage::models::find, opponent_id)) {
     name = m->name;
     rating = m->rating.rating;
   }
@@ -357,10 +372,10 @@ nlohmann::json ladder_service::fact_json(const storage::ladder_fact& f, row_id m
 }
 
 std::optional<nlohmann::json> ladder_service::facts_json(row_id model_id) {
-  const auto model = store_.model(model_id);
+  const auto model = db_.read(storage::models::find, model_id);
   if (!model) return std::nullopt;
-  const auto facts = store_.facts_of(model_id);
-  const auto history = store_.rating_history(model_id);
+  const auto facts = db_.read(storage::pairings::facts_of, ladder_.ruleset, ladder_.seconds, model_id);
+  const auto history = db_.read(storage::pairings::rating_history, model_id);
   std::scoped_lock lock(mutex_);
   double rating = model->rating.rating, uncertainty = model->rating.deviation;
   if (const auto it = index_.find(model_id); it != index_.end()) {

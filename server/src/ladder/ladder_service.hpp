@@ -4,7 +4,7 @@
 //
 // Threading: every method takes the service's mutex; the fit runs under it,
 // on the calling worker thread, never an IO thread (the handlers only read
-// the last fit). The store is called with the service's mutex held, never
+// the last fit). The database is called with the service's mutex held, never
 // the other way round. Ratings are written back in one transaction and the
 // ladder cache is invalidated after, so every snapshot shows one fit.
 //
@@ -24,7 +24,9 @@
 #include "ladder/ladder_cache.hpp"
 #include "ladder/matchmaker.hpp"
 #include "rating/rating_fit.hpp"
-#include "storage/store.hpp"
+#include "ladder/ladder_settings.hpp"
+#include "storage/database.hpp"
+#include "storage/records.hpp"
 
 namespace soda::server::ladder {
 
@@ -42,7 +44,8 @@ struct fit_stats {
 
 class ladder_service {
  public:
-  ladder_service(storage::store& store, ladder_cache& cache, service_settings settings);
+  ladder_service(storage::database& db, const ladder_settings& ladder, ladder_cache& cache,
+                 service_settings settings);
 
   // Once, before the workers start: voids bookings of another engine version,
   // logs repeats left by an old database (and any that disagree), refits,
@@ -76,7 +79,8 @@ class ladder_service {
   double expected(double rating, double opponent) const;
   nlohmann::json fact_json(const storage::ladder_fact& f, storage::row_id me, double my_rating);
 
-  storage::store& store_;
+  storage::database& db_;
+  ladder_settings ladder_;
   ladder_cache& cache_;
   service_settings settings_;
 

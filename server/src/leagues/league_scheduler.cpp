@@ -7,18 +7,20 @@
 
 #include <spdlog/spdlog.h>
 
+#include "leagues/season_machine.hpp"
+
 namespace soda::server::leagues {
 namespace {
 
 constexpr std::chrono::milliseconds poll{1000};
-// SQLite's clock and the condition variable's may disagree by a hair; waking
+// The system clock and the condition variable's may disagree by a hair; waking
 // a little late keeps a due round from needing a second pass.
 constexpr std::chrono::milliseconds margin{5};
 
 }  // namespace
 
-league_scheduler::league_scheduler(storage::store& store, std::function<void()> bouts_created)
-    : store_(store), bouts_created_(std::move(bouts_created)) {}
+league_scheduler::league_scheduler(storage::database& db, std::function<void()> bouts_created)
+    : db_(db), bouts_created_(std::move(bouts_created)) {}
 
 league_scheduler::~league_scheduler() { stop(); }
 
@@ -49,7 +51,7 @@ void league_scheduler::loop() {
   while (true) {
     auto wait = poll;
     try {
-      const auto p = store_.advance_leagues();
+      const auto p = advance_leagues(db_);
       if (p.bouts_created > 0 || p.seasons_changed > 0) {
         spdlog::info("leagues: {} bouts created, {} seasons changed", p.bouts_created,
                      p.seasons_changed);

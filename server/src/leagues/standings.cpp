@@ -9,8 +9,8 @@ namespace {
 
 // Points for the left and the right model of a bout.
 std::pair<int, int> points_of(const bout_result& r) {
-  if (r.winner == "left") return {3, 0};
-  if (r.winner == "right") return {0, 3};
+  if (r.winner == soda::winner::left) return {3, 0};
+  if (r.winner == soda::winner::right) return {0, 3};
   return {1, 1};
 }
 

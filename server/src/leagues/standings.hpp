@@ -14,12 +14,14 @@
 #include <string>
 #include <vector>
 
+#include "soda/bout.hpp"
+
 namespace soda::server::leagues {
 
 struct bout_result {
   std::int64_t left = 0, right = 0;  // model ids
   int score = 0;                     // left's points minus right's
-  std::string winner;                // left | right | draw
+  soda::winner winner = soda::winner::draw;
 };
 
 struct standing {

@@ -4,6 +4,8 @@
 
 #include "json_text.hpp"
 #include "json_views.hpp"
+#include "storage/bouts.hpp"
+#include "storage/models.hpp"
 
 namespace soda::server::live {
 
@@ -31,10 +33,10 @@ void tell_failed(viewer& v, const storage::bout_record& b) {
 
 }  // namespace
 
-live_service::live_service(boost::asio::io_context& ioc, storage::store& store,
+live_service::live_service(boost::asio::io_context& ioc, storage::database& db,
                            bouts::replay_service& replays, metrics& stats, live_limits limits)
-    : ioc_(ioc), store_(store), replays_(replays), stats_(stats), limits_(limits),
-      tv_(ioc, *this, store) {
+    : ioc_(ioc), db_(db), replays_(replays), stats_(stats), limits_(limits),
+      tv_(ioc, *this, db) {
   for (std::size_t i = 0; i < viewer_strand_count; ++i) {
     viewer_strands_.push_back(boost::asio::make_strand(ioc));
   }
@@ -53,14 +55,14 @@ bool live_service::has_room() const {
 double live_service::interest(const storage::bout_record& b) {
   double sum = 0;
   for (const auto id : {b.spec.left_id, b.spec.right_id}) {
-    if (auto m = store_.model(id)) sum += m->rating.rating;
+    if (auto m = db_.read(storage::models::find, id)) sum += m->rating.rating;
   }
   return sum;
 }
 
 void live_service::start(const storage::bout_record& b, frame_tape tape,
                          std::function<void()> finish) {
-  broadcast_info info{b.id, b.spec.kind == "league", interest(b), live_view(b), "live", 1.0};
+  broadcast_info info{b.id, b.spec.kind == storage::bout_kind::league, interest(b), live_view(b), "live", 1.0};
   std::shared_ptr<broadcast> cast;
   bool stopping = false;
   {
@@ -113,14 +115,14 @@ void live_service::on_stored(const storage::bout_record& b) {
     waiters = take_waiters(b.id);
   }
   if (!cast && waiters.empty()) return;
-  const auto stored = store_.bout(b.id).value_or(b);
+  const auto stored = db_.read(storage::bouts::find, b.id).value_or(b);
   if (cast) {
     stats_.add_live_bouts(-1);
     const auto id = b.id;
     cast->complete(bout_json(stored), [this, id] { tv_.broadcast_ended(id); });
   }
   for (auto& [v, channel] : waiters) {
-    if (stored.status == "done") {
+    if (stored.status == storage::bout_status::done) {
       play_replay(stored, 1.0, v);
     } else {
       tell_failed(*v, stored);
@@ -154,12 +156,12 @@ void live_service::watch_bout(storage::row_id id, double speed, std::shared_ptr<
                               bool may_turn_live) {
   // Register first, read the state second: see the header comment.
   await(id, v, {});
-  auto b = store_.bout(id);
-  if (b && b->status == "queued" && !b->spec.live && may_turn_live) {
-    if (!store_.mark_live(id)) b = store_.bout(id);  // claimed meanwhile: read again
+  auto b = db_.read(storage::bouts::find, id);
+  if (b && b->status == storage::bout_status::queued && !b->spec.live && may_turn_live) {
+    if (!db_.write(storage::bouts::mark_live, id)) b = db_.read(storage::bouts::find, id);  // claimed meanwhile: read again
   }
   if (!b) return;
-  if (b->status == "queued" || b->status == "running") {
+  if (b->status == storage::bout_status::queued || b->status == storage::bout_status::running) {
     std::scoped_lock lock(mutex_);
     if (!live_.contains(id)) {
       // Still waiting (the waiter is ours to keep): say so.
@@ -183,13 +185,13 @@ void live_service::watch_bout(storage::row_id id, double speed, std::shared_ptr<
     }
   }
   if (!ours) return;
-  if (b->status == "done") return play_replay(*b, speed, v);
+  if (b->status == storage::bout_status::done) return play_replay(*b, speed, v);
   tell_failed(*v, *b);
 }
 
 std::shared_ptr<broadcast> live_service::start_replay_locked(
     const storage::bout_record& b, double speed, std::shared_ptr<const frame_tape> tape) {
-  broadcast_info info{b.id, b.spec.kind == "league", 0, bout_json(b), "replay", speed};
+  broadcast_info info{b.id, b.spec.kind == storage::bout_kind::league, 0, bout_json(b), "replay", speed};
   // No last-frame step: the result is known, so it completes itself.
   auto cast = std::make_shared<broadcast>(ioc_.get_executor(), std::move(info), tape, nullptr);
   std::erase_if(replays_running_, [](const auto& e) { return e.second.expired(); });

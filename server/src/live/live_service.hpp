@@ -33,7 +33,8 @@
 #include "live/broadcast.hpp"
 #include "live/tv_channel.hpp"
 #include "metrics.hpp"
-#include "storage/store.hpp"
+#include "storage/database.hpp"
+#include "storage/records.hpp"
 
 namespace soda::server::live {
 
@@ -44,7 +45,7 @@ struct live_limits {
 
 class live_service : public bouts::broadcaster {
  public:
-  live_service(boost::asio::io_context& ioc, storage::store& store,
+  live_service(boost::asio::io_context& ioc, storage::database& db,
                bouts::replay_service& replays, metrics& stats, live_limits limits);
 
   // ---- bouts::broadcaster (worker threads)
@@ -94,7 +95,7 @@ class live_service : public bouts::broadcaster {
   double interest(const storage::bout_record& b);
 
   boost::asio::io_context& ioc_;
-  storage::store& store_;
+  storage::database& db_;
   bouts::replay_service& replays_;
   metrics& stats_;
   live_limits limits_;

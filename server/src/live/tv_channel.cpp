@@ -7,13 +7,14 @@
 #include <spdlog/spdlog.h>
 
 #include "live/live_service.hpp"
+#include "storage/bouts.hpp"
 
 namespace soda::server::live {
 
 namespace net = boost::asio;
 
-tv_channel::tv_channel(net::io_context& ioc, live_service& live, storage::store& store)
-    : strand_(net::make_strand(ioc)), timer_(strand_), live_(live), store_(store) {}
+tv_channel::tv_channel(net::io_context& ioc, live_service& live, storage::database& db)
+    : strand_(net::make_strand(ioc)), timer_(strand_), live_(live), db_(db) {}
 
 void tv_channel::add(std::shared_ptr<viewer> v) {
   net::dispatch(strand_, [this, v = std::move(v)] {
@@ -92,7 +93,7 @@ bool tv_channel::choose() {
   }
   if (!requested_) {
     try {
-      if (auto best = store_.best_queued_for_tv(); best && store_.mark_live(best->id)) {
+      if (auto best = db_.read(storage::bouts::best_queued_for_tv); best && db_.write(storage::bouts::mark_live, best->id)) {
         requested_ = best->id;
       }
     } catch (const std::exception& e) {
@@ -119,8 +120,8 @@ void tv_channel::schedule_look() {
     // A requested bout that is no longer queued and never started (played
     // straight, or retired) should not block the channel.
     if (requested_) {
-      auto b = store_.bout(*requested_);
-      if (!b || b->status == "done" || b->status == "failed") requested_.reset();
+      auto b = db_.read(storage::bouts::find, *requested_);
+      if (!b || b->status == storage::bout_status::done || b->status == storage::bout_status::failed) requested_.reset();
     }
     choose();
   });

@@ -17,7 +17,8 @@
 
 #include "live/broadcast.hpp"
 #include "live/viewer.hpp"
-#include "storage/store.hpp"
+#include "storage/database.hpp"
+#include "storage/records.hpp"
 
 namespace soda::server::live {
 
@@ -25,7 +26,7 @@ class live_service;
 
 class tv_channel {
  public:
-  tv_channel(boost::asio::io_context& ioc, live_service& live, storage::store& store);
+  tv_channel(boost::asio::io_context& ioc, live_service& live, storage::database& db);
 
   void add(std::shared_ptr<viewer> v);
   void broadcast_started();
@@ -41,7 +42,7 @@ class tv_channel {
   boost::asio::strand<boost::asio::io_context::executor_type> strand_;
   boost::asio::steady_timer timer_;
   live_service& live_;
-  storage::store& store_;
+  storage::database& db_;
   std::vector<std::weak_ptr<viewer>> viewers_;
   std::shared_ptr<broadcast> current_;
   std::optional<storage::row_id> requested_;

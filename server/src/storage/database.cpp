@@ -1,44 +1,94 @@
 #include "storage/database.hpp"
 
-#include "storage/sql_functions.hpp"
-
 #include <stdexcept>
 
-#include <SQLiteCpp/Transaction.h>
 #include <spdlog/spdlog.h>
 
+#include "storage/sql/sqlite_connection.hpp"
+
 namespace soda::server::storage {
+namespace {
 
-int schema_version(SQLite::Database& db) { return db.execAndGet("PRAGMA user_version").getInt(); }
+bool is_postgres_url(const std::string& s) {
+  return s.starts_with("postgresql://") || s.starts_with("postgres://");
+}
 
-SQLite::Database open_database(const std::string& path, std::span<const migration> migrations) {
-  try {
-    SQLite::Database db(path, SQLite::OPEN_READWRITE | SQLite::OPEN_CREATE | SQLite::OPEN_FULLMUTEX,
-                        5000);
-    db.exec("PRAGMA journal_mode = WAL");
-    db.exec("PRAGMA synchronous = NORMAL");  // WAL + NORMAL survives a process crash
-    db.exec("PRAGMA foreign_keys = ON");
-    register_sql_functions(db);  // migrations use them (0004_repair_names.sql)
+}  // namespace
 
-    const int current = schema_version(db);
-    const int newest = migrations.empty() ? 0 : migrations.back().version;
-    if (current > newest) {
-      throw std::runtime_error("the database " + path + " has schema version " +
-                               std::to_string(current) + ", newer than this server's " +
-                               std::to_string(newest));
-    }
-    for (const migration& m : migrations) {
-      if (m.version <= current) continue;
-      SQLite::Transaction txn(db, SQLite::TransactionBehavior::IMMEDIATE);
-      db.exec(std::string(m.sql));
-      db.exec("PRAGMA user_version = " + std::to_string(m.version));
-      txn.commit();
-      spdlog::info("database {}: applied migration {}", path, m.name);
-    }
-    return db;
-  } catch (const SQLite::Exception& e) {
-    throw std::runtime_error("cannot open the database " + path + ": " + e.what());
+int sqlite_schema_version(sql::connection& c) {
+  return c.run("PRAGMA user_version").front().int32(0);
+}
+
+void migrate_sqlite(sql::connection& c, std::span<const migration> migrations,
+                    const std::string& label) {
+  const int current = sqlite_schema_version(c);
+  const int newest = migrations.empty() ? 0 : migrations.back().version;
+  if (current > newest) {
+    throw std::runtime_error("the database " + label + " has schema version " +
+                             std::to_string(current) + ", newer than this server's " +
+                             std::to_string(newest));
   }
+  for (const migration& m : migrations) {
+    if (m.version <= current) continue;
+    sql::transaction t(c, sql::transaction_mode::write);
+    c.run_script(m.sql);
+    c.run_script("PRAGMA user_version = " + std::to_string(m.version));
+    t.commit();
+    spdlog::info("database {}: applied migration {}", label, m.name);
+  }
+}
+
+std::unique_ptr<database> database::open(const std::string& path_or_url,
+                                         std::span<const migration> migrations) {
+  if (is_postgres_url(path_or_url)) {
+    // Wired at merge: sql::open_postgres(url), a pool, migrations/postgresql/.
+    throw std::runtime_error(
+        "--db postgresql://... is not built into this server yet: give a SQLite file path");
+  }
+  try {
+    auto c = sql::open_sqlite(path_or_url);
+    migrate_sqlite(*c, migrations, path_or_url);
+    std::vector<std::unique_ptr<sql::connection>> one;
+    one.push_back(std::move(c));
+    return std::make_unique<database>(std::move(one));
+  } catch (const sql::error& e) {
+    const std::string what = e.what();
+    if (what.starts_with("cannot open")) throw std::runtime_error(what);
+    throw std::runtime_error("cannot open the database " + path_or_url + ": " + what);
+  }
+}
+
+database::database(std::vector<std::unique_ptr<sql::connection>> connections)
+    : idle_(std::move(connections)) {
+  if (idle_.empty()) throw std::invalid_argument("a database needs at least one connection");
+  dialect_ = idle_.front()->dialect();
+}
+
+database::lease::lease(database& db) : db_(db) {
+  std::unique_lock lock(db_.mutex_);
+  db_.free_.wait(lock, [&] { return !db_.idle_.empty(); });
+  c_ = std::move(db_.idle_.back());
+  db_.idle_.pop_back();
+}
+
+database::lease::~lease() {
+  {
+    std::scoped_lock lock(db_.mutex_);
+    db_.idle_.push_back(std::move(c_));
+  }
+  db_.free_.notify_one();
+}
+
+int database::schema_version() {
+  if (dialect_ != sql::dialect::sqlite) return 0;
+  lease l(*this);
+  return sqlite_schema_version(l.conn());
+}
+
+void database::set_synchronous_full(bool full) {
+  if (dialect_ != sql::dialect::sqlite) return;
+  lease l(*this);
+  l.conn().run_script(full ? "PRAGMA synchronous = FULL" : "PRAGMA synchronous = NORMAL");
 }
 
 }  // namespace soda::server::storage

@@ -1,11 +1,14 @@
-// What the store hands out: plain values copied out of SQLite, safe to keep
-// and to pass between threads. Ids are SQLite rowids; times are ISO 8601 UTC text.
+// What the table modules hand out: plain values copied out of the database,
+// safe to keep and to pass between threads. Ids are integer keys; times are
+// ISO 8601 UTC text (utc_time.hpp); kinds and statuses are enums (kinds.hpp).
 #pragma once
 
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "storage/kinds.hpp"
 
 namespace soda::server::storage {
 
@@ -61,18 +64,18 @@ struct model_family {
 
 // What a bout is asked to be.
 struct bout_spec {
-  std::string kind = "challenge";  // challenge | placement | ladder | league
+  bout_kind kind = bout_kind::challenge;
   row_id left_id = 0, right_id = 0;
-  std::string ruleset = "arena";
+  soda::ruleset ruleset = soda::ruleset::arena;
   int seconds = 60;
-  std::string left_dir = "auto", right_dir = "auto";
+  soda::direction left_dir = soda::direction::automatic, right_dir = soda::direction::automatic;
   std::optional<row_id> requested_by;
   bool live = false;  // broadcast at real-time pace, result withheld until it ends
 };
 
 struct stored_result {
   int score = 0;
-  std::string winner;  // left | right | draw
+  soda::winner winner = soda::winner::draw;
   int frames = 0;
   std::optional<int> contact_frame;
   std::optional<double> contact_x;
@@ -89,7 +92,7 @@ struct bout_record {
   std::optional<int> leg;
   int priority = 0;
   std::string left_name, right_name;
-  std::string status;  // queued | running | done | failed
+  bout_status status = bout_status::queued;
   int attempts = 0;
   std::string created;
   std::optional<std::string> started, finished;
@@ -100,9 +103,9 @@ struct bout_record {
 
 struct match_record {
   row_id id = 0;
-  std::string kind;
+  bout_kind kind = bout_kind::ladder;  // ladder | placement
   row_id a_id = 0, b_id = 0;
-  std::string status;
+  match_status status = match_status::pending;
   std::optional<int> a_points;
   std::optional<double> outcome;
   std::optional<double> a_rating_before, a_rating_after, b_rating_before, b_rating_after;
@@ -122,7 +125,7 @@ struct ladder_row {
   bool provisional = false;  // fewer facts than the stated number
 };
 
-// ---- the ladder's facts (store_ladder.cpp; docs/ladder.md)
+// ---- the ladder's facts (pairings.hpp; docs/ladder.md)
 
 // A played pairing: one match of two legs. Leg 1 has `a_id` on the left.
 struct ladder_fact {
@@ -142,7 +145,7 @@ struct ladder_fact {
 struct ladder_pairing {
   row_id id = 0, lo_id = 0, hi_id = 0;
   std::string engine_version;
-  std::string status;  // booked | open | failed
+  pairing_status status = pairing_status::open;  // not done
   int attempts = 0;
 };
 
@@ -190,11 +193,11 @@ struct repeat_disagreement {
 struct new_league {
   row_id owner_id = 0;
   std::string name;
-  std::string ruleset = "arena";
+  soda::ruleset ruleset = soda::ruleset::arena;
   int seconds = 60;
-  std::string start_at;  // stored form (leagues::format_utc)
+  std::string start_at;  // stored form (format_utc)
   int round_interval = 3600;  // seconds
-  std::string recurrence = "none";  // none | daily | weekly
+  storage::recurrence recurrence = storage::recurrence::none;
   int max_entries = 16;
 };
 
@@ -203,16 +206,16 @@ struct league_record {
   row_id owner_id = 0;
   std::string owner_name;
   std::string name;
-  std::string ruleset;
+  soda::ruleset ruleset = soda::ruleset::arena;
   int seconds = 0;
   std::string start_at;
   int round_interval = 0;
-  std::string recurrence;
+  storage::recurrence recurrence = storage::recurrence::none;
   int max_entries = 0;
   row_id series_id = 0;
   std::optional<row_id> previous_id, next_id;
   int season = 1;
-  std::string status;  // open | running | done | cancelled
+  league_status status = league_status::open;
   std::optional<std::string> reason;
   int rounds = 0;         // 0 until the season starts
   int current_round = 0;  // the last round whose bouts exist
@@ -237,9 +240,9 @@ struct league_fixture {
   row_id left_id = 0, right_id = 0;
   std::string left_name, right_name;
   std::optional<row_id> bout_id;
-  std::optional<std::string> bout_status;  // the bout's, once it exists
-  std::optional<int> score;                // left's points minus right's, once done
-  std::optional<std::string> winner;
+  std::optional<storage::bout_status> bout_status;  // the bout's, once it exists
+  std::optional<int> score;                         // left's points minus right's, once done
+  std::optional<soda::winner> winner;
 };
 
 struct league_round {

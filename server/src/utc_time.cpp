@@ -1,8 +1,8 @@
-#include "leagues/utc_time.hpp"
+#include "utc_time.hpp"
 
 #include <cstdio>
 
-namespace soda::server::leagues {
+namespace soda::server {
 namespace {
 
 std::optional<int> digits(std::string_view text, std::size_t at, std::size_t count) {
@@ -60,4 +60,8 @@ std::string format_utc(utc_ms t) {
   return buf;
 }
 
-}  // namespace soda::server::leagues
+utc_ms utc_now() { return std::chrono::time_point_cast<utc_ms::duration>(std::chrono::system_clock::now()); }
+
+std::string utc_now_text() { return format_utc(utc_now()); }
+
+}  // namespace soda::server

@@ -1,0 +1,68 @@
+// What a bout's end, a model's retirement or an engine upgrade means for the
+// ladder's matches and pairings (docs/ladder.md), each as one unit of work on
+// a transaction from the database, through storage's bout and pairing tables.
+//
+// Invariants:
+// - a bout's result is written once (only a running bout is finished or
+//   failed; a trigger refuses to change a finished one);
+// - finishing the second bout of a match, the match's outcome and its
+//   pairing's fact commit in the same transaction as the bout's result; a
+//   pairing is played at most once (its unique key; a settled pairing never
+//   changes); ratings are refitted afterwards (ladder_service);
+// - a failed leg voids its match, cancels the other leg and gives the pairing
+//   another attempt up to the limit; retiring a model voids its pending
+//   matches the same way.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ladder/ladder_settings.hpp"
+#include "storage/database.hpp"
+#include "storage/records.hpp"
+
+namespace soda::server::ladder {
+
+struct finish_outcome {
+  std::optional<storage::row_id> match_completed;  // the match whose second bout this was
+};
+
+// On the caller's transaction, with its `now` (stored form).
+std::optional<finish_outcome> finish_bout(storage::sql::transaction& t, storage::row_id id,
+                                          const storage::stored_result& r,
+                                          const std::string& engine_version, const std::string& now);
+bool fail_bout(storage::sql::transaction& t, storage::row_id id, const std::string& error,
+               int max_attempts, const std::string& now);
+std::optional<storage::model_record> retire_model(storage::sql::transaction& t, storage::row_id id,
+                                                  const std::string& now);
+int void_stale_bookings(storage::sql::transaction& t, const std::string& engine_version,
+                        const std::string& now);
+// Books the match of pairing (first, second) on `engine_version`, its two
+// bouts and the pairing's attempt. Nothing when the pairing is booked, played
+// or failed already, or a model is retired.
+std::optional<storage::row_id> book_pairing(storage::sql::transaction& t, const ladder_settings& s,
+                                            storage::row_id first, storage::row_id second, bool locating,
+                                            const std::string& engine_version, const std::string& now);
+
+// Each of the above in one write transaction at the clock's now. Nothing
+// changes, and nothing is returned, when the bout is not running.
+std::optional<finish_outcome> finish_bout(storage::database& db, storage::row_id id,
+                                          const storage::stored_result& r, const std::string& engine_version);
+bool fail_bout(storage::database& db, storage::row_id id, const std::string& error, int max_attempts);
+// Sets `retired` (once) and voids the model's pending matches, failing their
+// queued bouts. Returns the model as it is now.
+std::optional<storage::model_record> retire_model(storage::database& db, storage::row_id id);
+// Booked pairings of another engine version: their matches are voided and
+// the pairings reopened, so facts carry the version that played them.
+int void_stale_bookings(storage::database& db, const std::string& engine_version);
+std::optional<storage::row_id> book_pairing(storage::database& db, const ladder_settings& s,
+                                            storage::row_id first, storage::row_id second, bool locating,
+                                            const std::string& engine_version);
+// Running bouts left by a previous process that were claimed `max_claims`
+// times or more (each claim ended in a crash) are failed with "crashed the
+// server N times" (their pairings get up to `max_attempts` matches); call
+// before requeueing the rest. Returns their ids.
+std::vector<storage::row_id> fail_crashed_bouts(storage::database& db, int max_claims, int max_attempts);
+
+}  // namespace soda::server::ladder

@@ -1,0 +1,18 @@
+// The accounts table: names and the SHA-256 of their tokens. Reads and writes
+// only, each on the caller's transaction. A name is taken once (unique key).
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "storage/records.hpp"
+#include "storage/sql/connection.hpp"
+
+namespace soda::server::storage::accounts {
+
+// Nothing when the name is taken. `token_hash` is 32 raw bytes.
+std::optional<account> create(sql::transaction& t, const std::string& name, const std::string& token_hash);
+std::optional<account> by_token(sql::transaction& t, const std::string& token_hash);
+std::optional<account> by_name(sql::transaction& t, const std::string& name);
+
+}  // namespace soda::server::storage::accounts

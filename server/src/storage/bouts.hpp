@@ -1,0 +1,90 @@
+// The bouts table, which doubles as the work queue (queued -> running ->
+// done | failed). Reads and writes only, each on the caller's transaction.
+// Invariants it keeps:
+// - one function, insert(), writes a bout row, whatever asked for it;
+// - a result is written once: finish() and fail() change only a running bout
+//   (and the schema's trigger refuses to change a finished one);
+// - claim_next() takes the next queued bout by priority then id.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "storage/records.hpp"
+#include "storage/sql/connection.hpp"
+
+namespace soda::server::storage {
+
+// Bout priorities: lower is claimed first.
+inline constexpr int priority_league = 0;
+inline constexpr int priority_placement = 1;
+inline constexpr int priority_challenge = 2;
+inline constexpr int priority_ladder = 3;
+
+// A bout row to write: what is asked for, and where it belongs.
+struct new_bout {
+  new_bout() = default;
+  new_bout(bout_spec s, int p) : spec(std::move(s)), priority(p) {}
+
+  bout_spec spec;
+  int priority = priority_challenge;
+  std::optional<row_id> match_id;  // with leg, a ladder or placement match's
+  std::optional<int> leg;
+};
+
+}  // namespace soda::server::storage
+
+namespace soda::server::storage::bouts {
+
+row_id insert(sql::transaction& t, const new_bout& b, const std::string& now);
+// insert() only while the requester has fewer than `max_queued` bouts queued
+// or running (no requester: always). Nothing when the limit is reached.
+std::optional<row_id> insert_within(sql::transaction& t, const new_bout& b, int max_queued,
+                                    const std::string& now);
+
+std::optional<bout_record> find(sql::transaction& t, row_id id);
+// Newest first; `offset` rows skipped.
+std::vector<bout_record> list(sql::transaction& t, std::optional<row_id> model_id, int offset, int limit);
+// Bouts queued or running that `account_id` asked for.
+int active_of_requester(sql::transaction& t, row_id account_id);
+int queue_depth(sql::transaction& t);
+
+// The next queued bout by priority then id, now running; broadcast bouts only
+// when `live_ok`. SQLite's write transaction serialises claims; PostgreSQL's
+// form picks the row with FOR UPDATE SKIP LOCKED.
+std::optional<bout_record> claim_next(sql::transaction& t, bool live_ok, const std::string& now);
+// Asks for a queued bout to be broadcast. False if it is no longer queued.
+bool mark_live(sql::transaction& t, row_id id);
+// The queued ladder or placement bout of the highest combined rating.
+std::optional<bout_record> best_queued_for_tv(sql::transaction& t);
+
+// A running bout's end. Nothing when the bout was not running; else its
+// match, if it has one.
+struct ended {
+  std::optional<row_id> match_id;
+};
+std::optional<ended> finish(sql::transaction& t, row_id id, const stored_result& r,
+                            const std::string& engine_version, const std::string& now);
+std::optional<ended> fail(sql::transaction& t, row_id id, const std::string& error, const std::string& now);
+
+// Done legs of a match as (leg, left's score).
+std::vector<std::pair<int, int>> done_legs(sql::transaction& t, row_id match_id);
+// Queued bouts failed with `error`: of one match; of the pending matches of a
+// model; of the matches of booked pairings on another engine version (these
+// also running ones).
+int fail_queued_of_match(sql::transaction& t, row_id match_id, const std::string& error,
+                         const std::string& now);
+int fail_queued_of_model_matches(sql::transaction& t, row_id model_id, const std::string& error,
+                                 const std::string& now);
+int fail_active_of_stale_bookings(sql::transaction& t, const std::string& engine_version,
+                                  const std::string& error, const std::string& now);
+
+// Running bouts claimed at least `attempts` times.
+std::vector<row_id> running_with_attempts(sql::transaction& t, int attempts);
+// Running bouts back to the queue: all of them, or one.
+int requeue_running(sql::transaction& t);
+bool requeue(sql::transaction& t, row_id id);
+
+}  // namespace soda::server::storage::bouts

@@ -8,22 +8,32 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-bash scripts/setup.sh --test
+# stage NAME COMMAND...: runs one stage and prints its wall time, one line, so
+# a CI log shows where the time goes (README.md, Tests, has the usual figures).
+stage() {
+  local name=$1 start=$SECONDS
+  shift
+  "$@"
+  echo "stage $name: $((SECONDS - start)) s"
+}
 
-cmake --preset ci >/dev/null
-cmake --build --preset ci
+stage setup bash scripts/setup.sh --test
+
+# configure_and_build PRESET: a stage of its own for each build.
+configure_and_build() { cmake --preset "$1" >/dev/null && cmake --build --preset "$1"; }
+
+stage ci-build configure_and_build ci
 # The server tests and the web tests record every exchange with the server
 # here; web/test/run.sh then checks them all against docs/openapi.yaml (the
 # contract tests, web/test/contract/), and fails on a violation.
 export SODASUMO_CONTRACT_DIR="$PWD/build/ci/contract"
 rm -rf "$SODASUMO_CONTRACT_DIR"
-ctest --preset ci
+stage ci-test ctest --preset ci
 
-bash web/test/run.sh build/ci/server/sodasumo-server
+stage web-test bash web/test/run.sh build/ci/server/sodasumo-server
 unset SODASUMO_CONTRACT_DIR
 
-cmake --preset asan >/dev/null
-cmake --build --preset asan
-ctest --preset asan
+stage asan-build configure_and_build asan
+stage asan-test ctest --preset asan
 
-bash fuzz/run.sh "${FUZZ_SECONDS:-30}" "${HTTP_FUZZ_SECONDS:-60}"
+stage fuzz bash fuzz/run.sh "${FUZZ_SECONDS:-30}" "${HTTP_FUZZ_SECONDS:-60}"

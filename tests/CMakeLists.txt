@@ -90,3 +90,7 @@ if(SODA_BUILD_SERVER)
     <nlohmann/json.hpp> <gtest/gtest.h>)
   gtest_discover_tests(server_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endif()
+
+# The long tests start first under ctest -j2 (test_costs.cmake); after the
+# discovered tests' own include files, so the names exist when it runs.
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/test_costs.cmake)

@@ -35,8 +35,13 @@ targets=()
 
 launcher=()
 command -v ccache >/dev/null 2>&1 && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+# -O1 and line tables only, as OSS-Fuzz builds: a fuzzer needs its coverage and
+# a symbolised stack trace, not full debug info, and this build compiles the
+# engine and the server again under ASan + UBSan (README, Tests, has the cost).
+# No Python module: the build makes only the two fuzz targets.
 cmake -S "$root" -B "$build" -G Ninja -DSODA_BUILD_FUZZ=ON -DSODA_BUILD_TESTS=OFF \
-  -DSODA_BUILD_BENCH=OFF "${launcher[@]}" >/dev/null
+  -DSODA_BUILD_BENCH=OFF -DSODA_BUILD_PYTHON=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only -DNDEBUG" "${launcher[@]}" >/dev/null
 start=$(date +%s)
 cmake --build "$build" --target "${targets[@]}"
 echo "built ${targets[*]} in $(( $(date +%s) - start )) s"

@@ -30,21 +30,20 @@ set(SODA_COMMON_SOURCES
   src/solo.cpp
 )
 
-function(soda_engine_library name pugixml_target xxhash_target)
-  add_library(${name} STATIC ${SODA_COMMON_SOURCES})
-  target_include_directories(${name} PUBLIC include PRIVATE src ${XXHASH_INCLUDE_DIRS})
-  target_link_libraries(${name}
-    PUBLIC tl::expected Threads::Threads
-    PRIVATE soda_warnings ${pugixml_target} ${xxhash_target})
-endfunction()
-
-soda_engine_library(soda_common pugixml::static ${XXHASH_STATIC})
-# The Python module is a shared object: it needs the engine compiled as
-# position-independent code, with hidden symbols so calls inside the engine do
-# not go through the PLT; Debian's static pugixml and xxhash are not PIC, so it
-# links their shared libraries. A second copy keeps the executables' engine as it was.
-if(SODA_BUILD_PYTHON)
-  soda_engine_library(soda_common_pic pugixml::shared PkgConfig::XXHASH)
-  set_target_properties(soda_common_pic PROPERTIES POSITION_INDEPENDENT_CODE ON
-    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-endif()
+# One library for every consumer, compiled once: position-independent with
+# hidden symbols, so the Python module (a shared object) links the same objects
+# as the executables, and calls inside the engine never go through the PLT.
+# Debian's static pugixml and xxhash archives are not PIC, so a shared object
+# that links the engine gets their shared libraries; everything else keeps the
+# static archives (a `sodasumo bout` is a short process).
+add_library(soda_common STATIC ${SODA_COMMON_SOURCES})
+set_target_properties(soda_common PROPERTIES POSITION_INDEPENDENT_CODE ON
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+set(soda_linker_is_shared
+  "$<IN_LIST:$<TARGET_PROPERTY:TYPE>,SHARED_LIBRARY;MODULE_LIBRARY>")
+target_include_directories(soda_common PUBLIC include PRIVATE src ${XXHASH_INCLUDE_DIRS})
+target_link_libraries(soda_common
+  PUBLIC tl::expected Threads::Threads
+  PRIVATE soda_warnings
+          "$<IF:${soda_linker_is_shared},pugixml::shared,pugixml::static>"
+          "$<IF:${soda_linker_is_shared},PkgConfig::XXHASH,${XXHASH_STATIC}>")

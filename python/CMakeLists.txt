@@ -8,7 +8,7 @@ pybind11_add_module(sodasumo_python MODULE src/module.cpp)
 set_target_properties(sodasumo_python PROPERTIES
   OUTPUT_NAME sodasumo
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(sodasumo_python PRIVATE soda_common_pic soda_warnings)
+target_link_libraries(sodasumo_python PRIVATE soda_common soda_warnings)
 
 set(SODA_PYTHON_INSTALL_DIR
     "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages" CACHE STRING

@@ -110,6 +110,7 @@ app::app(config c)
   ladder_.set_progress_source([this] { return ladder_service_.progress_json(); });
   pool_.set_ladder_booker([this](int pending) { return ladder_service_.book(pending); });
   store_.set_synchronous_full(config_.synchronous_full);
+  store_.set_busy_timeout(config_.busy_timeout);
   if (config_.admin_token_from_argv) {
     spdlog::warn("the admin token was given with --admin-token, which any local user can read in "
                  "ps; use --admin-token-file or SODASUMO_ADMIN_TOKEN");

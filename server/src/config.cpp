@@ -182,6 +182,12 @@ std::optional<config> parse_config(int argc, const char* const* argv, int& exit_
       ->envname("SODASUMO_MAX_BOUT_ATTEMPTS")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
+  int busy_timeout_ms = static_cast<int>(c.busy_timeout.count());
+  app.add_option("--busy-timeout", busy_timeout_ms,
+                 "Milliseconds a write waits for another process's lock on the database before 503 busy")
+      ->envname("SODASUMO_BUSY_TIMEOUT")
+      ->check(CLI::Range(1, 600000))
+      ->capture_default_str();
   std::string synchronous = "normal";
   app.add_option("--synchronous", synchronous,
                  "SQLite synchronous mode: normal (may lose the last commits on power loss) or full")
@@ -306,6 +312,7 @@ std::optional<config> parse_config(int argc, const char* const* argv, int& exit_
   c.imports.timeout = std::chrono::seconds(import_timeout);
   c.replay_cache_bytes = static_cast<std::size_t>(replay_cache_mb) << 20;
   c.synchronous_full = synchronous == "full";
+  c.busy_timeout = std::chrono::milliseconds(busy_timeout_ms);
   c.vector_kernels = *parse_vector_kernels(kernels);
   c.upload_quota.window = std::chrono::minutes(quota_minutes);
   c.request_timeout = std::chrono::seconds(request_timeout);

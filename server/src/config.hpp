@@ -52,6 +52,8 @@ struct config {
   int evaluations_per_hour = 60;         // per account
   int max_bout_attempts = 3;  // claims of a bout whose runs crashed the server, then failed
   bool synchronous_full = false;  // SQLite synchronous=FULL instead of NORMAL (docs/server.md)
+  // How long a write waits for another process's lock on the database before 503 busy.
+  std::chrono::milliseconds busy_timeout{5000};
 
   // Abuse limits at the edge, per client address (http/rate_limiter.hpp,
   // http/connection_limiter.hpp). Tests lower them per server instance.

@@ -55,6 +55,8 @@ struct ContractCoverage : ::testing::Test {
     c.costly_per_minute = costly_per_minute;
     c.max_viewers = max_viewers;
     c.max_connections_per_address = max_connections;
+    // A locked database (the busy test) answers after this wait, not SQLite's default 5 s.
+    c.busy_timeout = std::chrono::milliseconds(300);
     server = std::make_unique<running_server>(std::move(c));
     port = server->port();
   }
@@ -133,7 +135,7 @@ TEST_F(ContractCoverage, WritesAnswerBusyWhileAnotherProcessHoldsTheDatabase) {
   const auto league_id = league.json()["id"].get<long long>();
 
   // Another writer (a backup, an operator's sqlite3 shell) holds the lock
-  // past the server's busy timeout.
+  // past the server's busy timeout (300 ms here, start()).
   SQLite::Database other((dir.path() / "coverage.db").string(), SQLite::OPEN_READWRITE);
   other.exec("BEGIN IMMEDIATE");
   const auto challenge = nlohmann::json{{"left", a}, {"right", b}, {"seconds", 1}}.dump();

@@ -32,11 +32,14 @@ struct HostileInputTest : ::testing::Test {
   long long stored_id = 0;
 
   std::filesystem::path db() const { return dir.path() / "hostile.db"; }
+  // Short, so the locked-database test waits it out quickly; the default is 5 s.
+  static constexpr std::chrono::milliseconds busy_timeout{500};
 
   void start() {
     auto c = test_config(db());
     c.ladder = false;
     c.ladder_settings.placement_matches = 0;
+    c.busy_timeout = busy_timeout;
     server = std::make_unique<running_server>(std::move(c));
     port = server->port();
   }
@@ -296,7 +299,8 @@ TEST_F(HostileInputTest, ALockedDatabaseIsA503NotAnAbort) {
   const std::chrono::duration<double> waited = std::chrono::steady_clock::now() - started;
   expect_refusal(r, 503, "busy");
   EXPECT_EQ(r.header("retry-after"), "1");
-  EXPECT_GE(waited.count(), 4.0);  // SQLite's busy timeout (5 s) ran out first
+  // The server's busy timeout ran out first: it waited, and did not give up at once.
+  EXPECT_GE(waited, busy_timeout * 0.8);
   const auto up = upload(port, token, variant(stored_xml, 0.5));
   expect_refusal(up, 503, "busy");
   holder.exec("ROLLBACK");

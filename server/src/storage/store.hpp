@@ -164,6 +164,8 @@ class store {
   std::vector<row_id> fail_crashed_bouts(int max_attempts);
   // synchronous=FULL (an fsync per commit) instead of NORMAL (docs/server.md).
   void set_synchronous_full(bool full);
+  // How long a statement waits for another connection's lock before SQLITE_BUSY.
+  void set_busy_timeout(std::chrono::milliseconds timeout);
   // A running bout this process will not finish (shutdown) goes back.
   bool requeue(row_id id);
   int queue_depth();

@@ -46,4 +46,9 @@ void store::set_synchronous_full(bool full) {
   db_.exec(full ? "PRAGMA synchronous = FULL" : "PRAGMA synchronous = NORMAL");
 }
 
+void store::set_busy_timeout(std::chrono::milliseconds timeout) {
+  std::scoped_lock lock(mutex_);
+  db_.setBusyTimeout(static_cast<int>(timeout.count()));
+}
+
 }  // namespace soda::server::storage

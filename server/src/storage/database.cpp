@@ -91,4 +91,10 @@ void database::set_synchronous_full(bool full) {
   l.conn().run_script(full ? "PRAGMA synchronous = FULL" : "PRAGMA synchronous = NORMAL");
 }
 
+void database::set_busy_timeout(std::chrono::milliseconds timeout) {
+  if (dialect_ != sql::dialect::sqlite) return;
+  lease l(*this);
+  l.conn().run_script("PRAGMA busy_timeout = " + std::to_string(timeout.count()));
+}
+
 }  // namespace soda::server::storage

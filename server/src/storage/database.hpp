@@ -14,6 +14,7 @@
 // call from any thread: a caller waits for a free connection.
 #pragma once
 
+#include <chrono>
 #include <condition_variable>
 #include <functional>
 #include <memory>
@@ -55,6 +56,9 @@ class database {
   // SQLite: synchronous=FULL (an fsync per commit) instead of NORMAL
   // (docs/server.md). Nothing on an engine without the setting.
   void set_synchronous_full(bool full);
+  // SQLite: how long a statement waits for another connection's lock before
+  // `busy` (--busy-timeout). Nothing on an engine without the setting.
+  void set_busy_timeout(std::chrono::milliseconds timeout);
 
  private:
   // A connection out of the pool until the lease ends.

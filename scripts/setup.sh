@@ -8,12 +8,14 @@ packages=(
   libpugixml-dev nlohmann-json3-dev libcli11-dev libxxhash-dev libexpected-dev
   libspdlog-dev libfmt-dev
   libboost1.81-dev libboost-url1.81-dev libsqlitecpp-dev libsqlite3-dev libssl-dev sqlite3
+  libpq-dev  # the PostgreSQL backend (--db postgresql://...)
   libgtest-dev libbenchmark-dev
   ca-certificates  # the system CA store https imports verify against (POST /api/models/import)
   python3-dev python3-pybind11 python3-numpy python3-pytest  # the Python module (python/)
 )
 if [[ "${1:-}" == "--test" ]]; then
   packages+=(clang libclang-rt-14-dev wrk)  # the libFuzzer target; wrk for the server benchmarks
+  packages+=(postgresql-15)  # the real PostgreSQL the tests run against (scripts/postgres.sh)
 fi
 
 missing=()

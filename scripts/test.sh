@@ -10,6 +10,11 @@ cd "$(dirname "$0")/.."
 
 bash scripts/setup.sh --test
 
+# A real PostgreSQL 15 for the tests that run against it (they skip without it).
+bash scripts/postgres.sh start --fast
+trap 'bash scripts/postgres.sh stop' EXIT
+export SODASUMO_TEST_POSTGRES="$(bash scripts/postgres.sh url)"
+
 cmake --preset ci >/dev/null
 cmake --build --preset ci
 # The server tests and the web tests record every exchange with the server

@@ -107,3 +107,32 @@ target_precompile_headers(sodasumo_server_lib PRIVATE
 
 add_executable(sodasumo-server main.cpp)
 target_link_libraries(sodasumo-server PRIVATE sodasumo_server_lib soda_warnings)
+
+# The PostgreSQL backend (issue 16): libpq behind the SQL seam, its pool and
+# listener, and migrations/postgresql/NNNN_name.sql compiled in as their own list.
+find_package(PostgreSQL REQUIRED)
+file(GLOB SODA_PG_MIGRATION_FILES CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/migrations/postgresql/*.sql")
+list(SORT SODA_PG_MIGRATION_FILES)
+set(SODA_PG_MIGRATION_ENTRIES "")
+foreach(file IN LISTS SODA_PG_MIGRATION_FILES)
+  get_filename_component(name "${file}" NAME)
+  string(REGEX MATCH "^([0-9]+)_" _ "${name}")
+  if(NOT CMAKE_MATCH_1)
+    message(FATAL_ERROR "migration postgresql/${name} does not start with a number")
+  endif()
+  math(EXPR version "${CMAKE_MATCH_1}")
+  file(READ "${file}" sql)
+  string(APPEND SODA_PG_MIGRATION_ENTRIES
+         "    {${version}, \"${name}\", R\"soda_sql(${sql})soda_sql\"},\n")
+endforeach()
+configure_file(src/storage/postgres/migrations.cpp.in
+               "${CMAKE_CURRENT_BINARY_DIR}/postgres_migrations.cpp" @ONLY)
+target_sources(sodasumo_server_lib PRIVATE
+  "${CMAKE_CURRENT_BINARY_DIR}/postgres_migrations.cpp"
+  src/storage/postgres/migrations.cpp
+  src/storage/postgres/bout_leases.cpp
+  src/storage/sql/postgres_placeholders.cpp
+  src/storage/sql/postgres_connection.cpp
+  src/storage/sql/postgres_pool.cpp
+  src/storage/sql/postgres_listener.cpp)
+target_link_libraries(sodasumo_server_lib PRIVATE PostgreSQL::PostgreSQL)

@@ -22,3 +22,11 @@ if(SODA_BUILD_SERVER)
     SODA_SHARED_MODELS="${SODA_SHARED_MODELS}"
     SODA_PROJECT_MODELS="${CMAKE_SOURCE_DIR}/models")
 endif()
+
+# claim_bench: the work queue's claim and complete on PostgreSQL, with SQLite
+# as the baseline (issue 16, docs/scale.md). A plain program (sessions are
+# threads with their own connections); needs a running PostgreSQL.
+if(SODA_BUILD_SERVER)
+  add_executable(claim_bench claim_bench.cpp)
+  target_link_libraries(claim_bench PRIVATE sodasumo_server_lib soda_warnings)
+endif()

@@ -135,4 +135,8 @@ target_sources(sodasumo_server_lib PRIVATE
   src/storage/sql/postgres_connection.cpp
   src/storage/sql/postgres_pool.cpp
   src/storage/sql/postgres_listener.cpp)
-target_link_libraries(sodasumo_server_lib PRIVATE PostgreSQL::PostgreSQL)
+# Only the two files that talk to libpq see its headers, so adding the
+# backend leaves every other file's compile line (and its cache) as it was.
+set_source_files_properties(src/storage/sql/postgres_connection.cpp src/storage/sql/postgres_listener.cpp
+  PROPERTIES INCLUDE_DIRECTORIES "${PostgreSQL_INCLUDE_DIRS}")
+target_link_libraries(sodasumo_server_lib PRIVATE ${PostgreSQL_LIBRARIES})

@@ -306,6 +306,9 @@ TEST_F(PostgresTest, ClaimsFromConcurrentSessionsNeverShareABout) {
         sql::transaction txn(*c, sql::transaction_mode::write);
         const auto bout = postgres::claim_bout(txn, holder, now, deadline);
         if (!bout) break;
+        // Held open a moment, as a real claim's transaction is, so the
+        // others' claims run while this row is locked and not yet committed.
+        std::this_thread::sleep_for(1ms);
         txn.commit();
         claimed[static_cast<std::size_t>(w)].push_back(bout->id);
       }

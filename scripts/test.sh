@@ -19,6 +19,11 @@ stage() {
 
 stage setup bash scripts/setup.sh --test
 
+# A real PostgreSQL 15 for the tests that run against it (they skip without it).
+bash scripts/postgres.sh start --fast
+trap 'bash scripts/postgres.sh stop' EXIT
+export SODASUMO_TEST_POSTGRES="$(bash scripts/postgres.sh url)"
+
 # configure_and_build PRESET: a stage of its own for each build.
 configure_and_build() { cmake --preset "$1" >/dev/null && cmake --build --preset "$1"; }
 

@@ -53,6 +53,8 @@ add_library(sodasumo_server_lib STATIC
   src/leagues/standings.cpp
   src/leagues/utc_time.cpp
   src/leagues/league_scheduler.cpp
+  src/events/events.cpp
+  src/events/bus.cpp
   src/bouts/model_cache.cpp
   src/bouts/bout_runner.cpp
   src/bouts/worker_pool.cpp

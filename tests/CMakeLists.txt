@@ -77,6 +77,7 @@ if(SODA_BUILD_SERVER)
     server/budgets_test.cpp
     server/import_test.cpp
     server/editor_api_test.cpp
+    server/events_test.cpp
   )
   target_link_libraries(server_tests PRIVATE sodasumo_server_lib soda_warnings GTest::gtest_main)
   target_compile_definitions(server_tests PRIVATE

@@ -78,20 +78,13 @@ app::app(config c)
       files_(raise_file_limit()),
       store_(config_.database, config_.ladder_settings),
       metrics_(http::api::route_names()),
-      ladder_(store_),
-      ladder_service_(store_, ladder_, ladder_service_settings(config_)),
-      models_(store_),
-      pool_(store_, models_, metrics_,
-            {config_.resolved_workers(), true, 0},
-            [this](const storage::bout_record& bout, bool match_completed) {
-              // A fact, or a failed attempt: refit (here, on the worker).
-              if (bout.match_id && (match_completed || bout.status == "failed")) {
-                ladder_service_.match_settled(*bout.match_id);
-              }
-              live_.on_stored(bout);
-              if (bout.spec.kind == "league") leagues_.notify();
-            }),
-      leagues_(store_, [this] { pool_.wake(); }),
+      events_([this](std::string_view event, std::string_view what) {
+        metrics_.record_handler_error(failure_source::event, false);
+        spdlog::error("a subscriber to {} failed: {}", event, what);
+      }),
+      ladder_service_(store_, events_, ladder_service_settings(config_)),
+      ladder_(store_, [this] { return ladder_service_.progress_json(); }),
+      models_(store_, events_),
       replay_cache_(config_.replay_cache_bytes),
       replay_queue_({config_.replay_workers, config_.replay_queue, 10}),
       replays_(store_, models_, replay_queue_, replay_cache_),
@@ -99,16 +92,17 @@ app::app(config c)
       evaluate_queue_({config_.evaluate_workers, config_.evaluate_queue, 10}),
       sandbox_(models_, preview_queue_, evaluate_queue_),
       ioc_(config_.resolved_io_threads()),
-      imports_(config_.imports),
       live_(ioc_, store_, replays_, metrics_, {config_.max_live_bouts, config_.max_viewers}),
+      pool_(store_, models_, metrics_, events_, {config_.resolved_workers(), true, 0}, &live_,
+            [this](int pending) { return ladder_service_.book(pending); }),
+      leagues_(store_, events_),
+      imports_(config_.imports),
       api_({config_, store_, ladder_, pool_, replays_, metrics_, live_, ladder_service_, imports_,
-            sandbox_}),
+            sandbox_, events_}),
       edge_(edge_settings_for(config_, files_)),
       signals_(ioc_),
       stop_timer_(ioc_) {
-  pool_.set_broadcaster(&live_);
-  ladder_.set_progress_source([this] { return ladder_service_.progress_json(); });
-  pool_.set_ladder_booker([this](int pending) { return ladder_service_.book(pending); });
+  wire_events();
   store_.set_synchronous_full(config_.synchronous_full);
   if (config_.admin_token_from_argv) {
     spdlog::warn("the admin token was given with --admin-token, which any local user can read in "
@@ -138,6 +132,35 @@ app::app(config c)
   if (config_.port_file) {
     std::ofstream(*config_.port_file) << port_ << "\n";
   }
+}
+
+// Who hears what (docs/server.md, "Events"). Subscribers of one event run in
+// the order below, on the publisher's thread (events/bus.hpp).
+void app::wire_events() {
+  using namespace events;
+  // A fact, or a failed attempt: refit (here, on the worker that stored it).
+  events_.subscribe<bout_stored>([this](const bout_stored& e) {
+    if (e.bout.match_id && (e.match_completed || e.bout.status == "failed")) {
+      ladder_service_.match_settled(*e.bout.match_id);
+    }
+  });
+  // Ends its broadcast, or hands its waiting viewers a replay.
+  events_.subscribe<bout_stored>([this](const bout_stored& e) { live_.on_stored(e.bout); });
+  events_.subscribe<bout_stored>([this](const bout_stored& e) {
+    if (e.bout.spec.kind == "league") leagues_.notify();
+  });
+  events_.subscribe<ladder_changed>([this](const ladder_changed&) { ladder_.invalidate(); });
+  events_.subscribe<model_changed>([this](const model_changed& e) {
+    if (e.change == model_change::natural_direction) return;  // no ranking or pairing changes
+    ladder_service_.models_changed();
+    ladder_.invalidate();
+    pool_.wake();  // an idle worker books the new pairings
+  });
+  events_.subscribe<bouts_queued>([this](const bouts_queued&) { pool_.wake(); });
+  // A league created or entered: a start that is due soon is not left to the poll.
+  events_.subscribe<league_changed>([this](const league_changed& e) {
+    if (e.change != league_change::advanced) leagues_.notify();
+  });
 }
 
 app::~app() {
@@ -180,7 +203,11 @@ void app::seed(const std::string& folder) {
                          static_cast<int>(loaded->springs.size()),
                          static_cast<int>(loaded->muscles.size())};
     if (store_.model_by_hash(m.hash)) continue;
-    if (std::holds_alternative<storage::model_record>(store_.insert_model(m, std::nullopt))) ++added;
+    const auto inserted = store_.insert_model(m, std::nullopt);
+    if (const auto* model = std::get_if<storage::model_record>(&inserted)) {
+      events_.publish(events::model_changed{model->id, events::model_change::uploaded});
+      ++added;
+    }
   }
   spdlog::info("seed: {} of {} models in {} were new", added, files.size(), folder);
 }

@@ -2,6 +2,11 @@
 // the listener, wired in dependency order and torn down in reverse. Tests run
 // it in-process; main.cpp runs it until SIGINT or SIGTERM.
 //
+// Components do not call each other after a write: the writer publishes an
+// event (events/events.hpp) and the subscriptions, all made in one place
+// (wire_events, in the constructor, before anything publishes), decide who
+// hears it. Every part is given what it uses at construction.
+//
 // Shutdown: stop accepting, stop the league scheduler (so no league bouts are
 // queued for stopping workers), let each worker finish the bout in its hands
 // (or a later start puts it back in the queue), then stop the IO threads. Exit 0.
@@ -24,6 +29,7 @@
 #include "bouts/sandbox.hpp"
 #include "bouts/worker_pool.hpp"
 #include "config.hpp"
+#include "events/bus.hpp"
 #include "fd_limit.hpp"
 #include "http/api.hpp"
 #include "http/edge_limits.hpp"
@@ -56,6 +62,7 @@ class app {
   storage::store& store() { return store_; }
 
  private:
+  void wire_events();
   void seed(const std::string& folder);
   void shutdown();
 
@@ -63,11 +70,10 @@ class app {
   file_limit files_;  // raised before anything opens a file
   storage::store store_;
   metrics metrics_;
-  ladder::ladder_cache ladder_;
+  events::bus events_;
   ladder::ladder_service ladder_service_;
+  ladder::ladder_cache ladder_;
   bouts::model_cache models_;
-  bouts::worker_pool pool_;
-  leagues::league_scheduler leagues_;
   bouts::replay_cache replay_cache_;
   bouts::replay_queue replay_queue_;
   bouts::replay_service replays_;
@@ -75,8 +81,10 @@ class app {
   bouts::replay_queue evaluate_queue_;
   bouts::sandbox sandbox_;
   boost::asio::io_context ioc_;
+  live::live_service live_;  // before the pool, which hands it live bouts
+  bouts::worker_pool pool_;
+  leagues::league_scheduler leagues_;
   import::import_service imports_;
-  live::live_service live_;
   http::api api_;
   http::edge_limits edge_;
   std::shared_ptr<http::listener> listener_;

@@ -18,7 +18,7 @@ namespace soda::server {
 // Where an exception was caught instead of stopping the process
 // (http/handler_guard): a request's handler, a WebSocket upgrade check, a
 // worker-pool job, or an IO-thread callback outside any request.
-enum class failure_source { http, websocket, worker, io };
+enum class failure_source { http, websocket, worker, io, event };
 
 class metrics {
  public:
@@ -70,8 +70,8 @@ class metrics {
   std::atomic<int> viewers_{0};
   std::atomic<int> live_bouts_{0};
   std::atomic<std::uint64_t> skips_{0};
-  static constexpr std::array<std::string_view, 4> failure_sources = {"http", "websocket", "worker",
-                                                                      "io"};
+  static constexpr std::array<std::string_view, 5> failure_sources = {"http", "websocket", "worker",
+                                                                      "io", "event"};
   std::array<std::array<std::atomic<std::uint64_t>, 2>, failure_sources.size()> handler_errors_{};
   std::atomic<std::uint64_t> refused_connections_{0};
 };

@@ -10,7 +10,7 @@
 #include <spdlog/sinks/ostream_sink.h>
 #include <spdlog/spdlog.h>
 
-#include "ladder/ladder_cache.hpp"
+#include "events/bus.hpp"
 #include "ladder/ladder_service.hpp"
 #include "store_fixture.hpp"
 #include "storage/database.hpp"
@@ -21,6 +21,7 @@ namespace {
 
 using namespace soda::server::storage;
 namespace ladder = soda::server::ladder;
+namespace events = soda::server::events;
 
 struct LadderStoreTest : soda::test::store_fixture {
   static void add_models(store& s, int n) {
@@ -103,8 +104,8 @@ TEST_F(LadderStoreTest, AFailingPairingIsRetriedUpToTheLimitThenCountsAsNothing)
 TEST_F(LadderStoreTest, TheServiceFitsFactsAndGoesIdleWhenTheRoundRobinIsDone) {
   store s(db, {});
   add_models(s, 5);
-  ladder::ladder_cache cache(s);
-  ladder::ladder_service service(s, cache, {"e", true, {}, {}});
+  events::bus events;
+  ladder::ladder_service service(s, events, {"e", true, {}, {}});
   service.start();
   EXPECT_FALSE(service.idle());
   int booked = 0, bouts = 0;
@@ -159,15 +160,15 @@ TEST_F(LadderStoreTest, FactsOfAnOlderEngineShowAsStaleUntilReplayed) {
   {
     store s(db, {});
     add_models(s, 3);
-    ladder::ladder_cache cache(s);
-    ladder::ladder_service service(s, cache, {"engine/1", true, {}, {}});
+    events::bus events;
+    ladder::ladder_service service(s, events, {"engine/1", true, {}, {}});
     service.start();
     while (service.book(1)) play_all(s, "engine/1", &service);
     EXPECT_EQ(service.progress_json()["pairings_played"], 3);
   }
   store s(db, {});
-  ladder::ladder_cache cache(s);
-  ladder::ladder_service service(s, cache, {"engine/2", true, {}, {}});
+  events::bus events;
+  ladder::ladder_service service(s, events, {"engine/2", true, {}, {}});
   service.start();
   auto progress = service.progress_json();
   EXPECT_EQ(progress["pairings_played"], 0);
@@ -232,8 +233,8 @@ TEST_F(LadderStoreTest, AnOldDatabaseCollapsesRepeatsToOneFactAndReportsDisagree
   auto sink = std::make_shared<spdlog::sinks::ostream_sink_mt>(log);
   spdlog::default_logger()->sinks().push_back(sink);
   store s(db, {});
-  ladder::ladder_cache cache(s);
-  ladder::ladder_service service(s, cache, {"e", true, {}, {}});
+  events::bus events;
+  ladder::ladder_service service(s, events, {"e", true, {}, {}});
   service.start();
   spdlog::default_logger()->sinks().pop_back();
 

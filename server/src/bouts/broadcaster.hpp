@@ -1,24 +1,34 @@
 // Where a worker hands a bout that is to be broadcast (spec.live). The worker
-// plays it as usual, recording its frames on a tape, but does not store the
-// result: the broadcaster calls `finish` (from any thread) when the broadcast
-// has shown the last frame, and `finish` stores it. Until then the bout is
-// `running`, so nothing anywhere reveals its result early.
+// asks for a recording, plays the bout into it (a frame_sink, on the worker)
+// and then calls broadcast(); it does not store the result. `finish` is
+// called (from any thread, once) when the broadcast has shown the last frame,
+// and stores it. Until then the bout is `running`, so nothing anywhere
+// reveals its result early.
+//
+// Only the engine's frame_sink crosses here: how frames are kept and shown
+// is the broadcaster's business (live/), so bouts/ never includes live/.
 #pragma once
 
 #include <functional>
+#include <memory>
 
-#include "live/frame_tape.hpp"
+#include "soda/frame_sink.hpp"
 #include "storage/records.hpp"
 
 namespace soda::server::bouts {
 
 class broadcaster {
  public:
+  class recording : public soda::frame_sink {
+   public:
+    // Once the bout has been played into this recording.
+    virtual void broadcast(std::function<void()> finish) = 0;
+  };
+
   virtual ~broadcaster() = default;
   // Whether another broadcast may start; when not, workers leave live bouts queued.
   virtual bool has_room() const = 0;
-  virtual void start(const storage::bout_record& b, live::frame_tape tape,
-                     std::function<void()> finish) = 0;
+  virtual std::unique_ptr<recording> record(const storage::bout_record& b) = 0;
 };
 
 }  // namespace soda::server::bouts

@@ -32,6 +32,7 @@ std::shared_ptr<const cached_model> model_cache::get(storage::row_id id) {
   } else {
     entry->natural_direction = natural_direction(entry->model);
     store_.set_natural_direction(id, entry->natural_direction);
+    events_.publish(events::model_changed{id, events::model_change::natural_direction});
   }
   std::scoped_lock lock(mutex_);
   return entries_.try_emplace(id, std::move(entry)).first->second;

@@ -2,7 +2,8 @@
 // so an entry, once built, is valid for the life of the process. Building one
 // parses the stored XML and, the first time a model ever plays, runs the
 // solo bout that finds its natural direction (stored, so that happens once
-// per model, not per process). CPU-bound: call from worker threads only.
+// per model, not per process; then model_changed/natural_direction is
+// published). CPU-bound: call from worker threads only.
 // Thread-safe; two workers asking for the same new model may both build it.
 #pragma once
 
@@ -10,6 +11,7 @@
 #include <mutex>
 #include <unordered_map>
 
+#include "events/bus.hpp"
 #include "soda/model.hpp"
 #include "storage/store.hpp"
 
@@ -22,12 +24,13 @@ struct cached_model {
 
 class model_cache {
  public:
-  explicit model_cache(storage::store& store) : store_(store) {}
+  model_cache(storage::store& store, events::bus& events) : store_(store), events_(events) {}
   // Throws std::runtime_error if the model is missing or its XML no longer loads.
   std::shared_ptr<const cached_model> get(storage::row_id id);
 
  private:
   storage::store& store_;
+  events::bus& events_;
   std::mutex mutex_;
   std::unordered_map<storage::row_id, std::shared_ptr<const cached_model>> entries_;
 };

@@ -10,8 +10,7 @@ namespace soda::server::bouts {
 
 namespace {
 
-// A job (a replay, a broadcast's stored result) or a result listener that
-// throws is logged and counted; the worker goes on with the next. A job that
+// A job (a replay, a broadcast's stored result) that throws is logged and counted; the worker goes on with the next. A job that
 // was to answer a request and threw leaves its responder unanswered, and
 // http/handler_guard answers that request with a 500.
 template <class F>
@@ -30,12 +29,15 @@ void run_guarded(metrics& stats, const char* doing, F&& f) {
 }  // namespace
 
 worker_pool::worker_pool(storage::store& store, model_cache& models, metrics& m,
-                         pool_settings settings, result_listener on_result)
+                         events::bus& events, pool_settings settings, broadcaster* live,
+                         ladder_booker book_ladder)
     : store_(store),
       models_(models),
       metrics_(m),
+      events_(events),
       settings_(settings),
-      on_result_(std::move(on_result)) {
+      broadcaster_(live),
+      book_ladder_(std::move(book_ladder)) {
   if (settings_.pending_ladder_matches <= 0) settings_.pending_ladder_matches = 2 * settings_.threads;
 }
 
@@ -125,14 +127,13 @@ bool worker_pool::run_one_bout() {
   const auto started = std::chrono::steady_clock::now();
   std::optional<storage::stored_result> stored;
   std::string error;
-  std::optional<live::frame_tape> tape;
+  std::unique_ptr<broadcaster::recording> recording;
   try {
     const auto left = models_.get(bout->spec.left_id);
     const auto right = models_.get(bout->spec.right_id);
     if (bout->spec.live && broadcaster_ != nullptr) {
-      live::tape_recorder recorder;
-      stored = to_stored(play(bout->spec, *left, *right, &recorder));
-      tape = recorder.take();
+      recording = broadcaster_->record(*bout);
+      stored = to_stored(play(bout->spec, *left, *right, recording.get()));
     } else {
       stored = to_stored(play(bout->spec, *left, *right));
     }
@@ -141,10 +142,10 @@ bool worker_pool::run_one_bout() {
   }
   const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - started;
   --running_;
-  if (stored && tape) {
+  if (stored && recording) {
     spdlog::debug("bout {} ({} v {}) played in {:.1f} ms; broadcasting", bout->id, bout->left_name,
                   bout->right_name, wall.count() * 1e3);
-    broadcaster_->start(*bout, std::move(*tape), [this, b = *bout, stored, wall]() mutable {
+    recording->broadcast([this, b = *bout, stored, wall]() mutable {
       post([this, b = std::move(b), stored, wall]() mutable { settle(std::move(b), stored, {}, wall); });
     });
     return true;
@@ -181,7 +182,7 @@ void worker_pool::settle(storage::bout_record bout, std::optional<storage::store
   metrics_.record_bout(bout.spec.kind, done, wall, bout.spec.seconds);
   spdlog::debug("bout {} ({} {} v {}) {} in {:.1f} ms", bout.id, bout.spec.kind, bout.left_name,
                 bout.right_name, bout.status, wall.count() * 1e3);
-  if (on_result_) run_guarded(metrics_, "result listener", [&] { on_result_(bout, match_completed); });
+  events_.publish(events::bout_stored{std::move(bout), match_completed});
 }
 
 }  // namespace soda::server::bouts

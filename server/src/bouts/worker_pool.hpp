@@ -3,7 +3,7 @@
 // result) if there is one, else claim the next queued bout from the store (by
 // priority, then id), play it and write its result; with nothing queued, ask
 // the ladder to book matches; with nothing to book, sleep until woken (an
-// upload, a retirement, a challenge), checking the queue once a second
+// upload, a retirement, queued bouts: app.cpp wakes it on those events), checking the queue once a second
 // meanwhile, which costs one indexed query: an idle server uses next to no CPU.
 // Replays do not run here but on their own threads (replay_queue.hpp), so
 // they never delay a bout.
@@ -11,6 +11,10 @@
 // stop() lets every worker finish the bout in its hands, so a graceful stop
 // never loses work; a bout interrupted by a crash goes back to the queue when
 // the next process starts (store::requeue_running).
+//
+// After storing a result (or a failure) the worker publishes bout_stored on
+// the bus and runs its subscribers itself (events/bus.hpp): a broadcast
+// bout's result is stored and told by a posted job, on a worker too.
 #pragma once
 
 #include <atomic>
@@ -26,6 +30,7 @@
 
 #include "bouts/broadcaster.hpp"
 #include "bouts/model_cache.hpp"
+#include "events/bus.hpp"
 #include "metrics.hpp"
 #include "storage/store.hpp"
 
@@ -39,21 +44,18 @@ struct pool_settings {
 
 class worker_pool {
  public:
-  // Called on the worker thread after a bout's result is stored.
-  using result_listener = std::function<void(const storage::bout_record&, bool match_completed)>;
+  // Books ladder matches up to the given number pending and returns how many
+  // it booked; called on a worker when the queue is empty.
+  using ladder_booker = std::function<int(int pending_target)>;
 
-  worker_pool(storage::store& store, model_cache& models, metrics& m, pool_settings settings,
-              result_listener on_result);
+  // `live` is where live bouts go (nothing: they are played straight); it
+  // and `book_ladder` are used from start() on, not before.
+  worker_pool(storage::store& store, model_cache& models, metrics& m, events::bus& events,
+              pool_settings settings, broadcaster* live, ladder_booker book_ladder);
   ~worker_pool();
   worker_pool(const worker_pool&) = delete;
   worker_pool& operator=(const worker_pool&) = delete;
 
-  // Where live bouts go; without one they are played straight. Set before start().
-  void set_broadcaster(broadcaster* b) { broadcaster_ = b; }
-  // Books ladder matches up to the given number pending and returns how many
-  // it booked; called when the queue is empty. Set before start().
-  using ladder_booker = std::function<int(int pending_target)>;
-  void set_ladder_booker(ladder_booker b) { book_ladder_ = std::move(b); }
   void start();
   // Idempotent; blocks until every worker has finished its current bout.
   void stop();
@@ -67,16 +69,16 @@ class worker_pool {
  private:
   void work();
   bool run_one_bout();
-  // Stores a played bout's result (or its failure) and tells the listener.
+  // Stores a played bout's result (or its failure), then publishes bout_stored.
   void settle(storage::bout_record bout, std::optional<storage::stored_result> stored,
               std::string error, std::chrono::duration<double> wall);
 
   storage::store& store_;
   model_cache& models_;
   metrics& metrics_;
+  events::bus& events_;
   pool_settings settings_;
-  result_listener on_result_;
-  broadcaster* broadcaster_ = nullptr;
+  broadcaster* broadcaster_;
   ladder_booker book_ladder_;
 
   std::mutex mutex_;

@@ -1,7 +1,9 @@
 // The REST API (docs/openapi.yaml): the route table and its handlers. Handlers
 // run on IO threads and do only quick work there: parse, validate, read or
 // write the store, answer. Anything CPU-bound (replays) goes to the worker
-// pool, which answers through the responder when it is done.
+// pool, which answers through the responder when it is done. A handler that
+// writes publishes one event after the write (events/events.hpp) rather than
+// telling caches or threads itself; app.cpp decides who hears it.
 #pragma once
 
 #include <atomic>
@@ -13,6 +15,7 @@
 #include "bouts/sandbox.hpp"
 #include "bouts/worker_pool.hpp"
 #include "config.hpp"
+#include "events/bus.hpp"
 #include "http/edge_limits.hpp"
 #include "http/rate_limiter.hpp"
 #include "http/router.hpp"
@@ -40,6 +43,7 @@ struct services {
   ladder::ladder_service& ladder_facts;
   import::import_service& imports;
   bouts::sandbox& sandbox;
+  events::bus& events;
 };
 
 // Who made a request: an account, the admin, or both unknown (no token).

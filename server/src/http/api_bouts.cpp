@@ -83,7 +83,7 @@ void api::create_bout(const request& req, const route_match&, responder respond)
     res.set(beast_http::field::retry_after, "10");
     return respond(make_reply(req, std::move(res)));
   }
-  s_.pool.wake();
+  s_.events.publish(events::bouts_queued{1});
   const auto url = "/api/bouts/" + std::to_string(*id);
   auto res = json_response(req, status::accepted,
                            to_json_text({{"id", *id}, {"status", "queued"}, {"url", url}}));

@@ -231,6 +231,7 @@ void api::create_league(const request& req, const route_match&, responder respon
                                    std::to_string(s_.settings.max_leagues_per_account) +
                                    " open or running leagues"));
   }
+  s_.events.publish(events::league_changed{created->id, events::league_change::created});
   auto res = json_response(req, status::created, to_json_text(league_json(*created)));
   res.set(beast_http::field::location, "/api/leagues/" + std::to_string(created->id));
   respond(make_reply(req, std::move(res)));
@@ -331,6 +332,7 @@ void api::enter_league(const request& req, const route_match& m, responder respo
                                    {{"where", "model_id"}}));
     }
   }
+  s_.events.publish(events::league_changed{*league_id, events::league_change::entered});
   auto out = entry_json(std::get<storage::league_entry>(entered));
   out["league"] = *league_id;
   respond(json_reply(req, status::created, out));

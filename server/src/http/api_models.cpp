@@ -105,9 +105,7 @@ void api::accept_model(const request& req, const storage::account& owner, std::s
     return respond(make_reply(req, std::move(res)));
   }
   const auto& model = std::get<storage::model_record>(outcome);
-  s_.ladder_facts.models_changed();
-  s_.ladder.invalidate();
-  s_.pool.wake();
+  s_.events.publish(events::model_changed{model.id, events::model_change::uploaded});
   auto res = json_response(req, status::created, to_json_text(model_json(model, std::nullopt)));
   res.set(beast_http::field::location, "/api/models/" + std::to_string(model.id));
   respond(make_reply(req, std::move(res)));
@@ -192,9 +190,7 @@ void api::retire_model(const request& req, const route_match& m, responder respo
                                    " (or the admin) may retire it"));
   }
   const auto retired = s_.store.retire_model(model->id);
-  s_.ladder_facts.models_changed();
-  s_.ladder.invalidate();
-  s_.pool.wake();
+  s_.events.publish(events::model_changed{model->id, events::model_change::retired});
   respond(json_reply(req, status::ok, model_json(*retired, std::nullopt)));
 }
 

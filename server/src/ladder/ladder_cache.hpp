@@ -1,6 +1,7 @@
 // The ladder as GET /api/ladder serves it: one snapshot of the store's ranking,
 // with each page serialised once and then shared by every request for it. A
-// stored result, an upload or a retirement invalidates the snapshot; the next
+// refit, a booking, an upload or a retirement (events ladder_changed and
+// model_changed, wired in app.cpp) invalidates the snapshot; the next
 // reader rebuilds it (one reader at a time, the others wait for it rather than
 // all querying SQLite). Thread-safe.
 #pragma once
@@ -25,11 +26,11 @@ namespace soda::server::ladder {
 
 class ladder_cache {
  public:
-  explicit ladder_cache(storage::store& store) : store_(store) {}
-  // What each snapshot shows as "progress" (the ladder service's); set
-  // before the first page is served.
-  void set_progress_source(std::function<nlohmann::json()> source) { progress_ = std::move(source); }
+  // `progress` is what each snapshot shows as "progress" (the ladder service's).
+  ladder_cache(storage::store& store, std::function<nlohmann::json()> progress)
+      : store_(store), progress_(std::move(progress)) {}
 
+  // Cheap and non-blocking (one short lock): safe on any thread.
   void invalidate();
   // The JSON body of one page.
   std::shared_ptr<const std::string> page(int offset, int limit);

@@ -15,11 +15,18 @@ const char* outcome_word(double score) { return score == 1 ? "win" : score == 0 
 
 }  // namespace
 
-ladder_service::ladder_service(storage::store& store, ladder_cache& cache, service_settings settings)
-    : store_(store), cache_(cache), settings_(std::move(settings)) {}
+ladder_service::ladder_service(storage::store& store, events::bus& events, service_settings settings)
+    : store_(store), events_(events), settings_(std::move(settings)) {}
 
 void ladder_service::start() {
-  std::scoped_lock lock(mutex_);
+  {
+    std::scoped_lock lock(mutex_);
+    start_locked();
+  }
+  events_.publish(events::ladder_changed{events::ladder_change::refit});
+}
+
+void ladder_service::start_locked() {
   if (const int n = store_.void_stale_bookings(settings_.engine_version); n > 0) {
     spdlog::info("ladder: {} matches booked for another engine version were voided", n);
   }
@@ -40,6 +47,8 @@ void ladder_service::start() {
 
 void ladder_service::reload(std::optional<row_id> new_match) {
   const auto started = std::chrono::steady_clock::now();
+  // Before the load, so that a change committed after it is seen next time.
+  models_changed_.store(false);
   state_ = store_.load_ladder();
   const int n = static_cast<int>(state_.models.size());
 
@@ -159,7 +168,6 @@ void ladder_service::reload(std::optional<row_id> new_match) {
   stats_ = {n, static_cast<int>(facts.size()), fit_.newton_steps, fit_.cg_iterations, took.count()};
   spdlog::debug("ladder: refit {} models, {} facts: {} Newton steps, {} CG iterations, {:.2f} ms",
                 n, facts.size(), fit_.newton_steps, fit_.cg_iterations, took.count() * 1e3);
-  cache_.invalidate();
 }
 
 // Facts that have no history point (an old database, or a crash between a
@@ -206,8 +214,19 @@ void ladder_service::fill_history() {
 }
 
 int ladder_service::book(int pending_target) {
+  bool refitted = false;
+  const int booked = book_locked(pending_target, refitted);
+  if (refitted) events_.publish(events::ladder_changed{events::ladder_change::refit});
+  if (booked > 0) events_.publish(events::ladder_changed{events::ladder_change::booked});
+  return booked;
+}
+
+int ladder_service::book_locked(int pending_target, bool& refitted) {
   std::scoped_lock lock(mutex_);
-  if (dirty_) reload(std::nullopt);
+  if (stale_locked()) {
+    reload(std::nullopt);
+    refitted = true;
+  }
   if (nothing_wanted_) return 0;
   int booked = 0;
   while (pending_ < pending_target) {
@@ -232,24 +251,24 @@ int ladder_service::book(int pending_target) {
     spdlog::debug("ladder: booked match {}: {} v {}{}", *match, a.id, b.id,
                   pick->locating ? " (locating)" : "");
   }
-  if (booked > 0) cache_.invalidate();
   return booked;
 }
 
 void ladder_service::match_settled(row_id match_id) {
-  std::scoped_lock lock(mutex_);
-  reload(match_id);
+  {
+    std::scoped_lock lock(mutex_);
+    reload(match_id);
+  }
+  events_.publish(events::ladder_changed{events::ladder_change::refit});
 }
 
-void ladder_service::models_changed() {
-  std::scoped_lock lock(mutex_);
-  dirty_ = true;
-  nothing_wanted_ = false;
-}
+void ladder_service::models_changed() { models_changed_.store(true); }
+
+bool ladder_service::stale_locked() const { return dirty_ || models_changed_.load(); }
 
 bool ladder_service::idle() {
   std::scoped_lock lock(mutex_);
-  return !dirty_ && pending_ == 0 && nothing_wanted_;
+  return !stale_locked() && pending_ == 0 && nothing_wanted_;
 }
 
 fit_stats ladder_service::last_fit() {
@@ -259,7 +278,7 @@ fit_stats ladder_service::last_fit() {
 
 nlohmann::json ladder_service::progress_locked() const {
   const auto n = static_cast<long long>(state_.models.size());
-  const bool idle = !dirty_ && pending_ == 0 && nothing_wanted_;
+  const bool idle = !stale_locked() && pending_ == 0 && nothing_wanted_;
   return {{"state", idle ? "idle" : "busy"},
           {"active_models", n},
           {"pairings_possible", n * (n - 1) / 2},

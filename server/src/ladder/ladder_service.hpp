@@ -5,14 +5,16 @@
 // Threading: every method takes the service's mutex; the fit runs under it,
 // on the calling worker thread, never an IO thread (the handlers only read
 // the last fit). The store is called with the service's mutex held, never
-// the other way round. Ratings are written back in one transaction and the
-// ladder cache is invalidated after, so every snapshot shows one fit.
+// the other way round. Ratings are written back in one transaction and
+// ladder_changed is published after, outside the mutex (so a subscriber may
+// call the service), so every ladder cache snapshot shows one fit.
 //
 // Idle cost: once the matchmaker finds nothing worth playing, book() returns
 // at once without touching SQLite until a match settles, a model is uploaded
 // or retired.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <mutex>
 #include <optional>
@@ -21,7 +23,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "ladder/ladder_cache.hpp"
+#include "events/bus.hpp"
 #include "ladder/matchmaker.hpp"
 #include "rating/rating_fit.hpp"
 #include "storage/store.hpp"
@@ -42,7 +44,7 @@ struct fit_stats {
 
 class ladder_service {
  public:
-  ladder_service(storage::store& store, ladder_cache& cache, service_settings settings);
+  ladder_service(storage::store& store, events::bus& events, service_settings settings);
 
   // Once, before the workers start: voids bookings of another engine version,
   // logs repeats left by an old database (and any that disagree), refits,
@@ -53,7 +55,8 @@ class ladder_service {
   int book(int pending_target);
   // A ladder match settled (its fact is stored, or it failed): refit now.
   void match_settled(storage::row_id match_id);
-  // An upload or a retirement: the next book() reloads and refits.
+  // An upload or a retirement: the next book() reloads and refits. Takes no
+  // lock (it is called on IO threads, and a refit may hold the mutex).
   void models_changed();
 
   bool idle();
@@ -70,18 +73,24 @@ class ladder_service {
     int lo = 0, hi = 0;    // dense indices
     bool stale = false;
   };
+  void start_locked();
+  int book_locked(int pending_target, bool& refitted);
+  // Loads the facts, refits and writes the ratings back (under mutex_).
   void reload(std::optional<storage::row_id> new_match);
+  // Under mutex_: a reload is due (dirty_, or a model changed meanwhile).
+  bool stale_locked() const;
   void fill_history();
   nlohmann::json progress_locked() const;
   double expected(double rating, double opponent) const;
   nlohmann::json fact_json(const storage::ladder_fact& f, storage::row_id me, double my_rating);
 
   storage::store& store_;
-  ladder_cache& cache_;
+  events::bus& events_;
   service_settings settings_;
 
   std::mutex mutex_;
   bool dirty_ = true;
+  std::atomic<bool> models_changed_{false};
   bool nothing_wanted_ = false;
   storage::ladder_state state_;
   std::unordered_map<storage::row_id, int> index_;

@@ -17,8 +17,8 @@ constexpr std::chrono::milliseconds margin{5};
 
 }  // namespace
 
-league_scheduler::league_scheduler(storage::store& store, std::function<void()> bouts_created)
-    : store_(store), bouts_created_(std::move(bouts_created)) {}
+league_scheduler::league_scheduler(storage::store& store, events::bus& events)
+    : store_(store), events_(events) {}
 
 league_scheduler::~league_scheduler() { stop(); }
 
@@ -54,7 +54,10 @@ void league_scheduler::loop() {
         spdlog::info("leagues: {} bouts created, {} seasons changed", p.bouts_created,
                      p.seasons_changed);
       }
-      if (p.bouts_created > 0 && bouts_created_) bouts_created_();
+      if (p.bouts_created > 0 || p.seasons_changed > 0) {
+        events_.publish(events::league_changed{std::nullopt, events::league_change::advanced});
+      }
+      if (p.bouts_created > 0) events_.publish(events::bouts_queued{p.bouts_created});
       if (p.next_due_seconds) {
         const auto due = std::chrono::milliseconds(
             static_cast<std::int64_t>(std::ceil(*p.next_due_seconds * 1000.0)));

@@ -1,9 +1,10 @@
 // The thread that moves leagues along (docs/leagues.md). It sleeps until the
-// next season start or round due time, a notify() (the app sends one when a
-// league bout's result is stored), or one second, whichever comes first, then
-// asks the store to do whatever is due. The one-second poll covers whatever
-// changes without a notify: a league created or entered over HTTP, a result
-// stored by another path.
+// next season start or round due time, a notify() (app.cpp sends one when a
+// league bout's result is stored, or a league is created or entered), or one
+// second, whichever comes first, then asks the store to do whatever is due.
+// The one-second poll covers whatever changes without a notify: a result
+// stored by another process. After a pass that changed something it
+// publishes league_changed (advanced), and bouts_queued for round bouts.
 //
 // All its work is store calls on its own thread, never on IO or worker
 // threads. Progress is read from stored results only, so it does not matter
@@ -14,19 +15,18 @@
 #pragma once
 
 #include <condition_variable>
-#include <functional>
 #include <mutex>
 #include <thread>
 
+#include "events/bus.hpp"
 #include "storage/store.hpp"
 
 namespace soda::server::leagues {
 
 class league_scheduler {
  public:
-  // `bouts_created` is called on the scheduler's thread after a pass
-  // created bouts (to wake the workers).
-  league_scheduler(storage::store& store, std::function<void()> bouts_created);
+  // Events are published on the scheduler's thread.
+  league_scheduler(storage::store& store, events::bus& events);
   ~league_scheduler();
   league_scheduler(const league_scheduler&) = delete;
   league_scheduler& operator=(const league_scheduler&) = delete;
@@ -41,7 +41,7 @@ class league_scheduler {
   void loop();
 
   storage::store& store_;
-  std::function<void()> bouts_created_;
+  events::bus& events_;
   std::mutex mutex_;
   std::condition_variable cv_;
   bool stopping_ = false;

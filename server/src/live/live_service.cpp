@@ -31,6 +31,28 @@ void tell_failed(viewer& v, const storage::bout_record& b) {
 
 }  // namespace
 
+// The tape of a bout being played for broadcast, on the worker playing it.
+class live_recording final : public bouts::broadcaster::recording {
+ public:
+  live_recording(live_service& live, storage::bout_record bout)
+      : live_(live), bout_(std::move(bout)) {}
+  void begin(const bout_setup& setup) override { tape_.begin(setup); }
+  void frame(const frame_view& v) override { tape_.frame(v); }
+  void end(const bout_result& r) override { tape_.end(r); }
+  void broadcast(std::function<void()> finish) override {
+    live_.start(bout_, tape_.take(), std::move(finish));
+  }
+
+ private:
+  live_service& live_;
+  storage::bout_record bout_;
+  tape_recorder tape_;
+};
+
+std::unique_ptr<bouts::broadcaster::recording> live_service::record(const storage::bout_record& b) {
+  return std::make_unique<live_recording>(*this, b);
+}
+
 live_service::live_service(boost::asio::io_context& ioc, storage::store& store,
                            bouts::replay_service& replays, metrics& stats, live_limits limits)
     : ioc_(ioc), store_(store), replays_(replays), stats_(stats), limits_(limits),

@@ -1,7 +1,7 @@
 // The live side of the server: the bouts being broadcast, the viewers waiting
 // for a bout to start, and the TV channel.
 //
-// Threads: workers call has_room(), start() and on_stored(); IO threads call
+// Threads: workers call has_room(), record() and on_stored(); IO threads call
 // watch_bout() and watch_tv(). One mutex guards the maps; nothing blocking or
 // CPU-bound runs under it (viewers' deliver() only queues). A waiter is
 // registered before the bout's state is read, and start()/on_stored() take
@@ -49,7 +49,8 @@ class live_service : public bouts::broadcaster {
 
   // ---- bouts::broadcaster (worker threads)
   bool has_room() const override;
-  void start(const storage::bout_record& b, frame_tape tape, std::function<void()> finish) override;
+  // A frame tape (tape_recorder) that starts the bout's broadcast once played.
+  std::unique_ptr<recording> record(const storage::bout_record& b) override;
 
   // A bout's result (or failure) is stored: completes its broadcast, or
   // hands its waiting viewers a replay.
@@ -80,6 +81,8 @@ class live_service : public bouts::broadcaster {
 
  private:
   friend class tv_channel;
+  friend class live_recording;
+  void start(const storage::bout_record& b, frame_tape tape, std::function<void()> finish);
   std::vector<std::shared_ptr<broadcast>> broadcasts() const;
   // Attaches `v` to the bout's broadcast if it has one; else leaves it waiting.
   void await(storage::row_id id, std::shared_ptr<viewer> v, std::string channel);

@@ -83,20 +83,14 @@ app::app(config c)
       files_(raise_file_limit()),
       db_(storage::database::open(config_.database)),
       metrics_(http::api::route_names()),
-      ladder_(*db_, config_.ladder_settings.placement_matches),
-      ladder_service_(*db_, config_.ladder_settings, ladder_, ladder_service_settings(config_)),
-      models_(*db_),
-      pool_(*db_, models_, metrics_,
-            {config_.resolved_workers(), true, 0, config_.ladder_settings.max_attempts},
-            [this](const storage::bout_record& bout, bool match_completed) {
-              // A fact, or a failed attempt: refit (here, on the worker).
-              if (bout.match_id && (match_completed || bout.status == storage::bout_status::failed)) {
-                ladder_service_.match_settled(*bout.match_id);
-              }
-              live_.on_stored(bout);
-              if (bout.spec.kind == storage::bout_kind::league) leagues_.notify();
-            }),
-      leagues_(*db_, [this] { pool_.wake(); }),
+      events_([this](std::string_view event, std::string_view what) {
+        metrics_.record_handler_error(failure_source::event, false);
+        spdlog::error("a subscriber to {} failed: {}", event, what);
+      }),
+      ladder_service_(*db_, config_.ladder_settings, events_, ladder_service_settings(config_)),
+      ladder_(*db_, config_.ladder_settings.placement_matches,
+              [this] { return ladder_service_.progress_json(); }),
+      models_(*db_, events_),
       replay_cache_(config_.replay_cache_bytes),
       replay_queue_({config_.replay_workers, config_.replay_queue, 10}),
       replays_(*db_, models_, replay_queue_, replay_cache_),
@@ -104,16 +98,18 @@ app::app(config c)
       evaluate_queue_({config_.evaluate_workers, config_.evaluate_queue, 10}),
       sandbox_(models_, preview_queue_, evaluate_queue_),
       ioc_(config_.resolved_io_threads()),
-      imports_(config_.imports),
       live_(ioc_, *db_, replays_, metrics_, {config_.max_live_bouts, config_.max_viewers}),
+      pool_(*db_, models_, metrics_, events_,
+            {config_.resolved_workers(), true, 0, config_.ladder_settings.max_attempts}, &live_,
+            [this](int pending) { return ladder_service_.book(pending); }),
+      leagues_(*db_, events_),
+      imports_(config_.imports),
       api_({config_, *db_, ladder_, pool_, replays_, metrics_, live_, ladder_service_, imports_,
-            sandbox_}),
+            sandbox_, events_}),
       edge_(edge_settings_for(config_, files_)),
       signals_(ioc_),
       stop_timer_(ioc_) {
-  pool_.set_broadcaster(&live_);
-  ladder_.set_progress_source([this] { return ladder_service_.progress_json(); });
-  pool_.set_ladder_booker([this](int pending) { return ladder_service_.book(pending); });
+  wire_events();
   db_->set_synchronous_full(config_.synchronous_full);
   db_->set_busy_timeout(config_.busy_timeout);
   if (config_.admin_token_from_argv) {
@@ -145,6 +141,35 @@ app::app(config c)
   if (config_.port_file) {
     std::ofstream(*config_.port_file) << port_ << "\n";
   }
+}
+
+// Who hears what (docs/server.md, "Events"). Subscribers of one event run in
+// the order below, on the publisher's thread (events/bus.hpp).
+void app::wire_events() {
+  using namespace events;
+  // A fact, or a failed attempt: refit (here, on the worker that stored it).
+  events_.subscribe<bout_stored>([this](const bout_stored& e) {
+    if (e.bout.match_id && (e.match_completed || e.bout.status == storage::bout_status::failed)) {
+      ladder_service_.match_settled(*e.bout.match_id);
+    }
+  });
+  // Ends its broadcast, or hands its waiting viewers a replay.
+  events_.subscribe<bout_stored>([this](const bout_stored& e) { live_.on_stored(e.bout); });
+  events_.subscribe<bout_stored>([this](const bout_stored& e) {
+    if (e.bout.spec.kind == storage::bout_kind::league) leagues_.notify();
+  });
+  events_.subscribe<ladder_changed>([this](const ladder_changed&) { ladder_.invalidate(); });
+  events_.subscribe<model_changed>([this](const model_changed& e) {
+    if (e.change == model_change::natural_direction) return;  // no ranking or pairing changes
+    ladder_service_.models_changed();
+    ladder_.invalidate();
+    pool_.wake();  // an idle worker books the new pairings
+  });
+  events_.subscribe<bouts_queued>([this](const bouts_queued&) { pool_.wake(); });
+  // A league created or entered: a start that is due soon is not left to the poll.
+  events_.subscribe<league_changed>([this](const league_changed& e) {
+    if (e.change != league_change::advanced) leagues_.notify();
+  });
 }
 
 app::~app() {
@@ -189,7 +214,10 @@ void app::seed(const std::string& folder) {
     if (db_->read(storage::models::by_hash, m.hash)) continue;
     const auto inserted = db_->write(storage::models::insert, m, std::nullopt,
                                      config_.ladder_settings.prior(), utc_now());
-    if (std::holds_alternative<storage::model_record>(inserted)) ++added;
+    if (const auto* model = std::get_if<storage::model_record>(&inserted)) {
+      events_.publish(events::model_changed{model->id, events::model_change::uploaded});
+      ++added;
+    }
   }
   spdlog::info("seed: {} of {} models in {} were new", added, files.size(), folder);
 }

@@ -1,6 +1,7 @@
 // The ladder as GET /api/ladder serves it: one snapshot of the store's ranking,
 // with each page serialised once and then shared by every request for it. A
-// stored result, an upload or a retirement invalidates the snapshot; the next
+// refit, a booking, an upload or a retirement (events ladder_changed and
+// model_changed, wired in app.cpp) invalidates the snapshot; the next
 // reader rebuilds it (one reader at a time, the others wait for it rather than
 // all querying SQLite). Thread-safe.
 #pragma once
@@ -26,12 +27,13 @@ namespace soda::server::ladder {
 
 class ladder_cache {
  public:
-  // A model is provisional until it has `placement_matches` facts.
-  ladder_cache(storage::database& db, int placement_matches) : db_(db), placement_matches_(placement_matches) {}
-  // What each snapshot shows as "progress" (the ladder service's); set
-  // before the first page is served.
-  void set_progress_source(std::function<nlohmann::json()> source) { progress_ = std::move(source); }
+  // A model is provisional until it has `placement_matches` facts; `progress`
+  // is what each snapshot shows as "progress" (the ladder service's).
+  ladder_cache(storage::database& db, int placement_matches,
+               std::function<nlohmann::json()> progress)
+      : db_(db), placement_matches_(placement_matches), progress_(std::move(progress)) {}
 
+  // Cheap and non-blocking (one short lock): safe on any thread.
   void invalidate();
   // The JSON body of one page.
   std::shared_ptr<const std::string> page(int offset, int limit);

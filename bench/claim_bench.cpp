@@ -219,7 +219,11 @@ int main(int argc, char** argv) {
     // SQLite: a file in a temporary folder, the server's own settings.
     char tmpl[] = "/tmp/claim-bench-XXXXXX";
     const fs::path dir = mkdtemp(tmpl);
-    SQLite::Database lite = open_database((dir / "bench.db").string());
+    const auto lite_path = (dir / "bench.db").string();
+    database::open(lite_path);  // migrated; the bench then drives the file itself
+    SQLite::Database lite(lite_path, SQLite::OPEN_READWRITE, 5000);
+    lite.exec("PRAGMA synchronous = NORMAL");
+    lite.exec("PRAGMA foreign_keys = ON");
     lite.exec("INSERT INTO accounts(name, token_hash) VALUES ('bench', x'00')");
     lite.exec(seed_models);
     std::mutex lite_lock;

@@ -1,6 +1,8 @@
 // The real server in-process on a loopback port, driven over real HTTP.
 #include <gtest/gtest.h>
 
+#include <SQLiteCpp/Database.h>
+
 #include <atomic>
 #include <fstream>
 #include <set>

@@ -244,7 +244,9 @@ TEST_F(PostgresTest, ADatabaseNewerThanTheServerIsRefused) {
 // The same tables, columns (in order), indexes and triggers as SQLite's schema.
 TEST_F(PostgresTest, TheSchemaHasSQLitesTablesColumnsIndexesAndTriggers) {
   soda::test::temp_dir dir;
-  SQLite::Database lite = open_database((dir.path() / "schema.db").string());
+  const auto lite_path = (dir.path() / "schema.db").string();
+  soda::server::storage::database::open(lite_path);  // migrated, then read as a plain file
+  SQLite::Database lite(lite_path);
   auto c = connect();
   postgres::migrate(*c);
 

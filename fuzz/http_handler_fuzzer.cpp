@@ -36,6 +36,7 @@
 #include "bouts/replay_service.hpp"
 #include "bouts/sandbox.hpp"
 #include "bouts/worker_pool.hpp"
+#include "events/bus.hpp"
 #include "config.hpp"
 #include "http/api.hpp"
 #include "import/import_service.hpp"
@@ -70,8 +71,9 @@ struct harness {
   srv::config settings;
   std::unique_ptr<srv::storage::database> db;
   srv::metrics stats;
-  srv::ladder::ladder_cache ladder;
+  srv::events::bus events;
   srv::ladder::ladder_service ladder_facts;
+  srv::ladder::ladder_cache ladder;
   srv::bouts::model_cache models;
   srv::bouts::worker_pool pool;
   srv::bouts::replay_cache replay_cache;
@@ -106,10 +108,11 @@ struct harness {
         settings(make_config(dir)),
         db(srv::storage::database::open(settings.database)),
         stats(http::api::route_names()),
-        ladder(*db, settings.ladder_settings.placement_matches),
-        ladder_facts(*db, settings.ladder_settings, ladder, {std::string(srv::bouts::engine_version), false, {}, {}}),
-        models(*db),
-        pool(*db, models, stats, {1, false, 0, 3}, nullptr),
+        ladder_facts(*db, settings.ladder_settings, events,
+                     {std::string(srv::bouts::engine_version), false, {}, {}}),
+        ladder(*db, settings.ladder_settings.placement_matches, nullptr),
+        models(*db, events),
+        pool(*db, models, stats, events, {1, false, 0, 3}, nullptr, nullptr),
         replay_cache(1 << 20),
         replay_queue({1, 16, 10}),  // never started: the store has no finished bout to replay
         replays(*db, models, replay_queue, replay_cache),
@@ -121,7 +124,7 @@ struct harness {
         sandbox(models, preview_queue, evaluate_queue),
         imports(settings.imports),  // no --import-hosts: imports are refused before any fetch
         live(ioc, *db, replays, stats, {4, 16}),
-        api({settings, *db, ladder, pool, replays, stats, live, ladder_facts, imports, sandbox}) {
+        api({settings, *db, ladder, pool, replays, stats, live, ladder_facts, imports, sandbox, events}) {
     namespace storage = srv::storage;
     const auto account =
         db->write(storage::accounts::create, std::string("fuzzer"), srv::token_hash("sst_fuzz"));

@@ -1,21 +1,26 @@
 # sodasumo-server: the tournament server. All of it lives in sodasumo_server_lib
 # so the tests run it in-process; main.cpp only parses flags and runs the app.
 
-# migrations/NNNN_name.sql, compiled in so a binary always carries its schema.
-file(GLOB SODA_MIGRATION_FILES CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/migrations/*.sql")
-list(SORT SODA_MIGRATION_FILES)
-set(SODA_MIGRATION_ENTRIES "")
-foreach(file IN LISTS SODA_MIGRATION_FILES)
-  get_filename_component(name "${file}" NAME)
-  string(REGEX MATCH "^([0-9]+)_" _ "${name}")
-  if(NOT CMAKE_MATCH_1)
-    message(FATAL_ERROR "migration ${name} does not start with a number")
-  endif()
-  math(EXPR version "${CMAKE_MATCH_1}")
-  file(READ "${file}" sql)
-  string(APPEND SODA_MIGRATION_ENTRIES
-         "    {${version}, \"${name}\", R\"soda_sql(${sql})soda_sql\"},\n")
-endforeach()
+# soda_migration_entries(OUT FOLDER LABEL): FOLDER/NNNN_name.sql as the C++
+# initialisers of a migration list, compiled in so a binary always carries its schema.
+function(soda_migration_entries out folder label)
+  file(GLOB files CONFIGURE_DEPENDS "${folder}/*.sql")
+  list(SORT files)
+  set(entries "")
+  foreach(file IN LISTS files)
+    get_filename_component(name "${file}" NAME)
+    string(REGEX MATCH "^([0-9]+)_" _ "${name}")
+    if(NOT CMAKE_MATCH_1)
+      message(FATAL_ERROR "migration ${label}${name} does not start with a number")
+    endif()
+    math(EXPR version "${CMAKE_MATCH_1}")
+    file(READ "${file}" sql)
+    string(APPEND entries "    {${version}, \"${name}\", R\"soda_sql(${sql})soda_sql\"},\n")
+  endforeach()
+  set(${out} "${entries}" PARENT_SCOPE)
+endfunction()
+
+soda_migration_entries(SODA_MIGRATION_ENTRIES "${CMAKE_SOURCE_DIR}/migrations" "")
 configure_file(src/storage/migrations.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/migrations.cpp" @ONLY)
 
 # docs/openapi.yaml, compiled in and served at GET /api/openapi.yaml.
@@ -117,20 +122,8 @@ target_link_libraries(sodasumo-server PRIVATE sodasumo_server_lib soda_warnings)
 # The PostgreSQL backend (issue 16): libpq behind the SQL seam, its pool and
 # listener, and migrations/postgresql/NNNN_name.sql compiled in as their own list.
 find_package(PostgreSQL REQUIRED)
-file(GLOB SODA_PG_MIGRATION_FILES CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/migrations/postgresql/*.sql")
-list(SORT SODA_PG_MIGRATION_FILES)
-set(SODA_PG_MIGRATION_ENTRIES "")
-foreach(file IN LISTS SODA_PG_MIGRATION_FILES)
-  get_filename_component(name "${file}" NAME)
-  string(REGEX MATCH "^([0-9]+)_" _ "${name}")
-  if(NOT CMAKE_MATCH_1)
-    message(FATAL_ERROR "migration postgresql/${name} does not start with a number")
-  endif()
-  math(EXPR version "${CMAKE_MATCH_1}")
-  file(READ "${file}" sql)
-  string(APPEND SODA_PG_MIGRATION_ENTRIES
-         "    {${version}, \"${name}\", R\"soda_sql(${sql})soda_sql\"},\n")
-endforeach()
+soda_migration_entries(SODA_PG_MIGRATION_ENTRIES "${CMAKE_SOURCE_DIR}/migrations/postgresql"
+                       "postgresql/")
 configure_file(src/storage/postgres/migrations.cpp.in
                "${CMAKE_CURRENT_BINARY_DIR}/postgres_migrations.cpp" @ONLY)
 target_sources(sodasumo_server_lib PRIVATE

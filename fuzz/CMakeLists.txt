@@ -74,6 +74,10 @@ foreach(prop LINK_LIBRARIES INTERFACE_LINK_LIBRARIES)
   endif()
 endforeach()
 target_compile_options(sodasumo_server_fuzz PRIVATE -fsanitize=fuzzer-no-link ${soda_fuzz_compile_flags})
+# server/CMakeLists.txt gives libpq's headers to its two libpq files as source
+# properties, and those belong to that directory alone, so this copy needs them too.
+find_package(PostgreSQL REQUIRED)
+target_include_directories(sodasumo_server_fuzz PRIVATE ${PostgreSQL_INCLUDE_DIRS})
 
 add_executable(fuzz_http_handler http_handler_fuzzer.cpp)
 target_compile_options(fuzz_http_handler PRIVATE -fsanitize=fuzzer ${soda_fuzz_compile_flags})

@@ -39,7 +39,11 @@ set(SODA_COMMON_SOURCES
 # static archives (a `sodasumo bout` is a short process).
 add_library(soda_common STATIC ${SODA_COMMON_SOURCES})
 set_target_properties(soda_common PROPERTIES POSITION_INDEPENDENT_CODE ON
-  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+  # Never a unity build (the ci and asan presets ask for one): each engine file
+  # stays the translation unit its machine code was measured as, and the AVX2
+  # files keep their own XXH_VECTOR and target attributes.
+  UNITY_BUILD OFF)
 set(soda_linker_is_shared
   "$<IN_LIST:$<TARGET_PROPERTY:TYPE>,SHARED_LIBRARY;MODULE_LIBRARY>")
 target_include_directories(soda_common PUBLIC include PRIVATE src ${XXHASH_INCLUDE_DIRS})

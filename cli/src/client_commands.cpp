@@ -96,25 +96,6 @@ std::int64_t id_argument(const std::string& text, const char* what) {
   return *id;
 }
 
-// Runs a command body, turning a JSON shape we did not expect into one
-// sentence instead of an abort.
-template <class F>
-int guarded(const remote_options& o, F&& body) {
-  try {
-    return body();
-  } catch (const json::exception&) {
-    std::string base;
-    try {
-      base = resolve_server(o).base;
-    } catch (const cli_error&) {
-      base = o.server;
-    }
-    throw cli_error(server_error, "the server at " + base + " sent an answer this sodasumo does not understand.");
-  }
-}
-
-void print_json(context& ctx, const json& j) { *ctx.out << j.dump(2) << "\n"; }
-
 // ---- register ---------------------------------------------------------------
 
 struct register_options {
@@ -421,6 +402,18 @@ std::string outcome_cell(const json& b) {
 }
 
 }  // namespace
+
+void throw_unexpected_answer(const remote_options& o) {
+  std::string base;
+  try {
+    base = resolve_server(o).base;
+  } catch (const cli_error&) {
+    base = o.server;
+  }
+  throw cli_error(server_error, "the server at " + base + " sent an answer this sodasumo does not understand.");
+}
+
+void print_json(context& ctx, const nlohmann::json& j) { *ctx.out << j.dump(2) << "\n"; }
 
 // ---- shared with the other commands and the tests -------------------------------
 

@@ -52,6 +52,21 @@ int download_replay(std::int64_t id, const std::string& file, const remote_optio
 // `subject`, when given, prefixes the sentence ("bad.xml: ...").
 cli_error api_error(const http::response& r, const http::server_url& server, const std::string& subject = {});
 
+// Runs a command body, turning a JSON shape we did not expect into one
+// sentence (server_error) instead of an abort.
+[[noreturn]] void throw_unexpected_answer(const remote_options& o);
+template <class F>
+int guarded(const remote_options& o, F&& body) {
+  try {
+    return body();
+  } catch (const nlohmann::json::exception&) {
+    throw_unexpected_answer(o);
+  }
+}
+
+// The server's JSON, indented, for --json.
+void print_json(context& ctx, const nlohmann::json& j);
+
 // Appends a full stop unless the text already ends a sentence.
 std::string sentence(std::string text);
 

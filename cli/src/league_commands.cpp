@@ -25,19 +25,6 @@ json expect_json(const http::response& r, const http::server_url& server) {
   return j;
 }
 
-// A JSON shape we did not expect is the server's fault, said in one sentence.
-template <class F>
-int guarded(const remote_options& o, F&& body) {
-  try {
-    return body();
-  } catch (const json::exception&) {
-    throw cli_error(server_error, "the server at " + resolve_server(o).base +
-                                      " sent an answer this sodasumo does not understand.");
-  }
-}
-
-void print_json(context& ctx, const json& j) { *ctx.out << j.dump(2) << "\n"; }
-
 http::header_list bearer(const std::string& token) { return {{"Authorization", "Bearer " + token}}; }
 
 // "+90" is 90 seconds from now, in the server's form; anything else goes to

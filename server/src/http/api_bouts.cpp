@@ -15,11 +15,6 @@ namespace {
 
 using status = beast_http::status;
 
-reply bad_field(const request& req, std::string where, std::string message) {
-  return error_reply(req, status::bad_request, "bad_parameter", std::move(message),
-                     {{"where", std::move(where)}});
-}
-
 }  // namespace
 
 void api::create_bout(const request& req, const route_match&, responder respond) const {
@@ -37,7 +32,7 @@ void api::create_bout(const request& req, const route_match&, responder respond)
   if (who->account) spec.requested_by = who->account->id;
   for (const char* side : {"left", "right"}) {
     const auto field = model_id_field(body, side);
-    if (!field) return respond(bad_field(req, field.error().where, field.error().message));
+    if (!field) return respond(bad_parameter_reply(req, field.error()));
     const auto id = *field;
     const auto model = s_.db.read(storage::models::find, id);
     if (!model) {
@@ -52,29 +47,29 @@ void api::create_bout(const request& req, const route_match&, responder respond)
   }
   if (auto it = body.find("ruleset"); it != body.end()) {
     const auto rules = it->is_string() ? parse_ruleset(it->get<std::string>()) : std::nullopt;
-    if (!rules) return respond(bad_field(req, "ruleset", "ruleset must be \"classic\" or \"arena\""));
+    if (!rules) return respond(bad_parameter_reply(req, "ruleset", "ruleset must be \"classic\" or \"arena\""));
     spec.ruleset = *rules;
   }
   const auto seconds = int_field(body, "seconds", 1, max_bout_seconds);
-  if (!seconds) return respond(bad_field(req, seconds.error().where, seconds.error().message));
+  if (!seconds) return respond(bad_parameter_reply(req, seconds.error()));
   if (*seconds) spec.seconds = static_cast<int>(**seconds);
   if (auto it = body.find("directions"); it != body.end()) {
     if (!it->is_object()) {
-      return respond(bad_field(req, "directions", "directions must be an object {\"left\",\"right\"}"));
+      return respond(bad_parameter_reply(req, "directions", "directions must be an object {\"left\",\"right\"}"));
     }
     for (const char* side : {"left", "right"}) {
       const auto d = it->find(side);
       if (d == it->end()) continue;
       const auto dir = d->is_string() ? parse_direction(d->get<std::string>()) : std::nullopt;
       if (!dir) {
-        return respond(bad_field(req, std::string("directions.") + side,
+        return respond(bad_parameter_reply(req, std::string("directions.") + side,
                                  "a direction is as-saved, inverted, mirrored or auto"));
       }
       (std::string_view(side) == "left" ? spec.left_dir : spec.right_dir) = *dir;
     }
   }
   if (auto it = body.find("live"); it != body.end()) {
-    if (!it->is_boolean()) return respond(bad_field(req, "live", "live must be true or false"));
+    if (!it->is_boolean()) return respond(bad_parameter_reply(req, "live", "live must be true or false"));
     spec.live = it->get<bool>();
   }
   const auto id = s_.db.write(storage::bouts::insert_within, storage::new_bout{spec, storage::priority_challenge},
@@ -110,14 +105,14 @@ void api::get_bout(const request& req, const route_match& m, responder respond) 
 void api::list_bouts(const request& req, const route_match& m, responder respond) const {
   const auto query = parse_query(m.query);
   if (!query) {
-    return respond(bad_field(req, query.error().where, query.error().message));
+    return respond(bad_parameter_reply(req, query.error()));
   }
   const auto page = parse_paging(*query);
-  if (!page) return respond(bad_field(req, page.error().where, page.error().message));
+  if (!page) return respond(bad_parameter_reply(req, page.error()));
   std::optional<storage::row_id> model;
   if (auto it = query->find("model"); it != query->end()) {
     model = parse_id(it->second);
-    if (!model) return respond(bad_field(req, "model", "model must be a model id"));
+    if (!model) return respond(bad_parameter_reply(req, "model", "model must be a model id"));
   }
   nlohmann::json list = nlohmann::json::array();
   for (const auto& b : s_.db.read(storage::bouts::list, model, page->offset, page->limit)) list.push_back(bout_json(b));

@@ -23,11 +23,6 @@ using status = beast_http::status;
 constexpr int max_preview_seconds = 20;
 constexpr int default_preview_seconds = 10;
 
-reply bad_parameter_reply(const request& req, std::string where, std::string message) {
-  return error_reply(req, status::bad_request, "bad_parameter", std::move(message),
-                     {{"where", std::move(where)}});
-}
-
 // The body as a model file, before the loader sees it: present, within the
 // loader's size limit (the body limit may be set higher), UTF-8.
 std::optional<reply> refuse_model_body(const request& req) {
@@ -119,7 +114,7 @@ void api::preview(const request& req, const route_match& m, responder respond) c
     if (!who) return respond(unauthorized_reply(req));
   }
   const auto query = parse_query(m.query);
-  if (!query) return respond(bad_parameter_reply(req, query.error().where, query.error().message));
+  if (!query) return respond(bad_parameter_reply(req, query.error()));
 
   bouts::preview_job job;
   if (auto it = query->find("ruleset"); it != query->end()) {
@@ -128,7 +123,7 @@ void api::preview(const request& req, const route_match& m, responder respond) c
     job.settings.rules = *rules;
   }
   const auto seconds = int_param(*query, "seconds", 1, max_preview_seconds, default_preview_seconds);
-  if (!seconds) return respond(bad_parameter_reply(req, seconds.error().where, seconds.error().message));
+  if (!seconds) return respond(bad_parameter_reply(req, seconds.error()));
   job.settings.seconds = *seconds;
   for (const char* side : {"left", "right"}) {
     const auto it = query->find(side);

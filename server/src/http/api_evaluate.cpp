@@ -20,11 +20,6 @@ constexpr std::size_t max_opponents = 16;
 constexpr int max_evaluation_seconds = 60;
 constexpr int default_evaluation_seconds = 20;
 
-reply bad_field(const request& req, std::string where, std::string message) {
-  return error_reply(req, status::bad_request, "bad_parameter", std::move(message),
-                     {{"where", std::move(where)}});
-}
-
 // The array in `key`, of 1 to `most` elements.
 const nlohmann::json* bounded_array(const nlohmann::json& body, const char* key, std::size_t most) {
   const auto it = body.find(key);
@@ -53,7 +48,7 @@ void api::evaluate(const request& req, const route_match&, responder respond) co
   bouts::evaluation_job job;
   const auto* candidates = bounded_array(body, "candidates", max_candidates);
   if (!candidates) {
-    return respond(bad_field(req, "candidates",
+    return respond(bad_parameter_reply(req, "candidates",
                              "candidates must be an array of 1 to " + std::to_string(max_candidates) +
                                  " model files (XML text)"));
   }
@@ -61,7 +56,7 @@ void api::evaluate(const request& req, const route_match&, responder respond) co
   for (std::size_t i = 0; i < candidates->size(); ++i) {
     const auto& c = (*candidates)[i];
     const auto at = "candidates[" + std::to_string(i) + "]";
-    if (!c.is_string()) return respond(bad_field(req, at, at + " must be a model file (XML text)"));
+    if (!c.is_string()) return respond(bad_parameter_reply(req, at, at + " must be a model file (XML text)"));
     auto loaded = load_model(c.get_ref<const std::string&>());
     if (!loaded) {
       const auto& e = loaded.error();
@@ -74,7 +69,7 @@ void api::evaluate(const request& req, const route_match&, responder respond) co
   }
   const auto* opponents = bounded_array(body, "opponents", max_opponents);
   if (!opponents) {
-    return respond(bad_field(req, "opponents",
+    return respond(bad_parameter_reply(req, "opponents",
                              "opponents must be an array of 1 to " + std::to_string(max_opponents) +
                                  " model ids"));
   }
@@ -82,7 +77,7 @@ void api::evaluate(const request& req, const route_match&, responder respond) co
     const auto& o = (*opponents)[i];
     const auto at = "opponents[" + std::to_string(i) + "]";
     if (!o.is_number_integer() || o.get<std::int64_t>() <= 0) {
-      return respond(bad_field(req, at, at + " must be a model id"));
+      return respond(bad_parameter_reply(req, at, at + " must be a model id"));
     }
     const auto id = o.get<std::int64_t>();
     if (!s_.db.read(storage::models::find, id)) {
@@ -93,11 +88,11 @@ void api::evaluate(const request& req, const route_match&, responder respond) co
   }
   if (auto it = body.find("ruleset"); it != body.end()) {
     const auto rules = it->is_string() ? parse_ruleset(it->get<std::string>()) : std::nullopt;
-    if (!rules) return respond(bad_field(req, "ruleset", "ruleset must be \"classic\" or \"arena\""));
+    if (!rules) return respond(bad_parameter_reply(req, "ruleset", "ruleset must be \"classic\" or \"arena\""));
     job.settings.rules = *rules;
   }
   const auto seconds = int_field(body, "seconds", 1, max_evaluation_seconds);
-  if (!seconds) return respond(bad_field(req, seconds.error().where, seconds.error().message));
+  if (!seconds) return respond(bad_parameter_reply(req, seconds.error()));
   job.settings.seconds = static_cast<int>(seconds->value_or(default_evaluation_seconds));
   // Counted once it is known to be playable: a refused request costs the
   // account nothing (the address's costly bucket has counted it).

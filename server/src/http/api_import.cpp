@@ -25,10 +25,6 @@ reply refusal_reply(const request& req, const import::refusal& r) {
   return make_reply(req, std::move(res));
 }
 
-reply bad_parameter_reply(const request& req, const bad_parameter& p) {
-  return error_reply(req, status::bad_request, "bad_parameter", p.message, {{"where", p.where}});
-}
-
 // What survives the handler: the request's shape, for the answer's version
 // and keep-alive (the request itself is the session's, and may be gone).
 request shape_of(const request& req) {

@@ -32,11 +32,6 @@ constexpr int default_league_seconds = 60;
 constexpr std::chrono::seconds start_grace{60};
 constexpr std::chrono::hours max_start_ahead{24 * 366};
 
-reply bad_field(const request& req, std::string where, std::string message) {
-  return error_reply(req, status::bad_request, "bad_parameter", std::move(message),
-                     {{"where", std::move(where)}});
-}
-
 // An enum as the API spells it (json would print its number).
 template <class E>
 std::string word(E e) {
@@ -175,18 +170,18 @@ void api::create_league(const request& req, const route_match&, responder respon
   l.owner_id = who->account->id;
   const auto name = body.find("name");
   if (name == body.end() || !name->is_string() || !valid_model_name(name->get<std::string>())) {
-    return respond(bad_field(req, "name", "a league name is 1 to 64 printable characters"));
+    return respond(bad_parameter_reply(req, "name", "a league name is 1 to 64 printable characters"));
   }
   l.name = name->get<std::string>();
   l.ruleset = s_.settings.ladder_settings.ruleset;
   if (auto it = body.find("ruleset"); it != body.end()) {
     const auto rules = it->is_string() ? parse_ruleset(it->get<std::string>()) : std::nullopt;
-    if (!rules) return respond(bad_field(req, "ruleset", "ruleset must be \"classic\" or \"arena\""));
+    if (!rules) return respond(bad_parameter_reply(req, "ruleset", "ruleset must be \"classic\" or \"arena\""));
     l.ruleset = *rules;
   }
   const auto seconds = int_or(body, "seconds", default_league_seconds, 1, max_league_seconds);
   if (!seconds) {
-    return respond(bad_field(req, "seconds", "seconds must be a whole number from 1 to " +
+    return respond(bad_parameter_reply(req, "seconds", "seconds must be a whole number from 1 to " +
                                                  std::to_string(max_league_seconds)));
   }
   l.seconds = *seconds;
@@ -195,17 +190,17 @@ void api::create_league(const request& req, const route_match&, responder respon
                             ? parse_utc(start->get<std::string>())
                             : std::nullopt;
   if (!start_at) {
-    return respond(bad_field(req, "start_at",
+    return respond(bad_parameter_reply(req, "start_at",
                              "start_at must be an ISO 8601 UTC time such as 2030-01-01T18:00:00Z"));
   }
   // Compared in start_at's milliseconds: a start as far as year 9999 fits them,
   // while the clock's nanoseconds overflow past 2262 (found by fuzz_http_handler).
   const auto now = std::chrono::time_point_cast<utc_ms::duration>(std::chrono::system_clock::now());
   if (*start_at < now - start_grace) {
-    return respond(bad_field(req, "start_at", "start_at is in the past"));
+    return respond(bad_parameter_reply(req, "start_at", "start_at is in the past"));
   }
   if (*start_at > now + max_start_ahead) {
-    return respond(bad_field(req, "start_at", "start_at is more than a year ahead"));
+    return respond(bad_parameter_reply(req, "start_at", "start_at is more than a year ahead"));
   }
   l.start_at = format_utc(*start_at);
   const int min_interval = s_.settings.min_round_interval;
@@ -213,7 +208,7 @@ void api::create_league(const request& req, const route_match&, responder respon
                                   std::max(default_round_interval, min_interval), min_interval,
                                   max_round_interval);
   if (!interval) {
-    return respond(bad_field(req, "round_interval",
+    return respond(bad_parameter_reply(req, "round_interval",
                              "round_interval must be a whole number of seconds from " +
                                  std::to_string(min_interval) + " to " +
                                  std::to_string(max_round_interval)));
@@ -222,13 +217,13 @@ void api::create_league(const request& req, const route_match&, responder respon
   if (auto it = body.find("recurrence"); it != body.end()) {
     const auto r = it->is_string() ? storage::parse_recurrence(it->get<std::string>()) : std::nullopt;
     if (!r) {
-      return respond(bad_field(req, "recurrence", "recurrence must be \"none\", \"daily\" or \"weekly\""));
+      return respond(bad_parameter_reply(req, "recurrence", "recurrence must be \"none\", \"daily\" or \"weekly\""));
     }
     l.recurrence = *r;
   }
   const auto entries = int_or(body, "max_entries", default_max_entries, min_entries, max_entries);
   if (!entries) {
-    return respond(bad_field(req, "max_entries", "max_entries must be a whole number from " +
+    return respond(bad_parameter_reply(req, "max_entries", "max_entries must be a whole number from " +
                                                      std::to_string(min_entries) + " to " +
                                                      std::to_string(max_entries)));
   }
@@ -248,13 +243,13 @@ void api::create_league(const request& req, const route_match&, responder respon
 
 void api::list_leagues(const request& req, const route_match& m, responder respond) const {
   const auto query = parse_query(m.query);
-  if (!query) return respond(bad_field(req, query.error().where, query.error().message));
+  if (!query) return respond(bad_parameter_reply(req, query.error()));
   const auto page = parse_paging(*query);
-  if (!page) return respond(bad_field(req, page.error().where, page.error().message));
+  if (!page) return respond(bad_parameter_reply(req, page.error()));
   std::optional<storage::league_status> wanted;
   if (auto it = query->find("status"); it != query->end()) {
     wanted = storage::parse_league_status(it->second);
-    if (!wanted) return respond(bad_field(req, "status", "status must be open, running, done or cancelled"));
+    if (!wanted) return respond(bad_parameter_reply(req, "status", "status must be open, running, done or cancelled"));
   }
   json list = json::array();
   for (const auto& l : s_.db.read(storage::leagues::list, page->offset, page->limit, wanted)) list.push_back(league_json(l));
@@ -299,7 +294,7 @@ void api::enter_league(const request& req, const route_match& m, responder respo
                                {{"where", parsed.error().where}}));
   }
   const auto field = model_id_field(*parsed, "model_id");
-  if (!field) return respond(bad_field(req, field.error().where, field.error().message));
+  if (!field) return respond(bad_parameter_reply(req, field.error()));
   const auto model_id = *field;
   const auto model = s_.db.read(storage::models::find, model_id);
   if (!model) {

@@ -1,5 +1,7 @@
 #include "http/response.hpp"
 
+#include "http/request_parsing.hpp"
+
 #include "json_text.hpp"
 
 namespace soda::server::http {
@@ -69,6 +71,15 @@ reply error_reply(unsigned version, beast_http::status status, std::string_view 
                   std::string message) {
   nlohmann::json body{{"error", {{"code", code}, {"message", std::move(message)}}}};
   return make_reply(base(version, false, status, "application/json", to_json_text(body)));
+}
+
+reply bad_parameter_reply(const request& req, std::string where, std::string message) {
+  return error_reply(req, beast_http::status::bad_request, "bad_parameter", std::move(message),
+                     {{"where", std::move(where)}});
+}
+
+reply bad_parameter_reply(const request& req, const bad_parameter& p) {
+  return bad_parameter_reply(req, p.where, p.message);
 }
 
 }  // namespace soda::server::http

@@ -12,6 +12,8 @@
 
 namespace soda::server::http {
 
+struct bad_parameter;
+
 namespace beast_http = boost::beast::http;
 using request = beast_http::request<beast_http::string_body>;
 
@@ -49,6 +51,10 @@ reply text_reply(const request& req, beast_http::status status, std::string body
                  std::string_view content_type);
 reply error_reply(const request& req, beast_http::status status, std::string_view code,
                   std::string message, nlohmann::json extra = nlohmann::json::object());
+// 400 bad_parameter: `message` is one sentence, `where` names the field or
+// query parameter it is about.
+reply bad_parameter_reply(const request& req, std::string where, std::string message);
+reply bad_parameter_reply(const request& req, const bad_parameter& p);  // request_parsing.hpp
 // 401 with WWW-Authenticate: Bearer; the message tells a missing token from a wrong one.
 reply unauthorized_reply(const request& req);
 

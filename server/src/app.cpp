@@ -81,7 +81,8 @@ http::edge_settings edge_settings_for(const config& c, const file_limit& files) 
 app::app(config c)
     : config_(std::move(c)),
       files_(raise_file_limit()),
-      db_(storage::database::open(config_.database)),
+      db_(storage::database::open(config_.database, storage::embedded_migrations(),
+                                  {static_cast<std::size_t>(config_.db_connections)})),
       metrics_(http::api::route_names()),
       events_([this](std::string_view event, std::string_view what) {
         metrics_.record_handler_error(failure_source::event, false);

@@ -50,8 +50,14 @@ std::optional<config> parse_config(int argc, const char* const* argv, int& exit_
   app.add_option("--listen", c.listen, "Address and port to listen on (port 0: any free port)")
       ->envname("SODASUMO_LISTEN")
       ->capture_default_str();
-  app.add_option("--db", c.database, "SQLite database file, created and migrated on start")
+  app.add_option("--db", c.database,
+                 "SQLite database file, or a postgresql:// URL; created or migrated on start")
       ->envname("SODASUMO_DB")
+      ->capture_default_str();
+  app.add_option("--db-connections", c.db_connections,
+                 "PostgreSQL sessions this process opens (SQLite always uses one)")
+      ->envname("SODASUMO_DB_CONNECTIONS")
+      ->check(CLI::Range(1, 256))
       ->capture_default_str();
   app.add_option("--workers", c.workers, "Bout worker threads (0: cores - 1, at least 1)")
       ->envname("SODASUMO_WORKERS")

@@ -17,7 +17,8 @@ namespace soda::server {
 
 struct config {
   std::string listen = "127.0.0.1:8080";  // host:port; port 0 picks a free one
-  std::string database = "sodasumo.db";
+  std::string database = "sodasumo.db";  // a SQLite path or a postgresql:// URL
+  int db_connections = 8;                 // PostgreSQL sessions (SQLite: one)
   int workers = 0;     // bout threads; 0 = cores - 1, at least 1
   int io_threads = 0;  // HTTP threads; 0 = min(cores, 2)
   std::string web_root;  // static files for the web client; empty = none

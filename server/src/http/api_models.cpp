@@ -24,10 +24,6 @@ constexpr int max_family_children = 50;
 // A ladder search is a name or owner fragment: longer than any name can be is a mistake.
 constexpr std::size_t max_ladder_query = 64;
 
-reply bad_parameter_reply(const request& req, const bad_parameter& p) {
-  return error_reply(req, status::bad_request, "bad_parameter", p.message, {{"where", p.where}});
-}
-
 }  // namespace
 
 void api::upload_model(const request& req, const route_match& m, responder respond) const {
@@ -125,7 +121,11 @@ void api::list_models(const request& req, const route_match& m, responder respon
   if (!page) return respond(bad_parameter_reply(req, page.error()));
   std::optional<storage::row_id> owner;
   if (auto it = query->find("owner"); it != query->end()) {
-    const auto account = s_.db.read(storage::accounts::by_name, it->second);
+    // A name no account could have (a NUL, which PostgreSQL's text cannot
+    // even hold) is looked up nowhere.
+    const auto account = valid_account_name(it->second)
+                             ? s_.db.read(storage::accounts::by_name, it->second)
+                             : std::nullopt;
     if (!account) {
       return respond(error_reply(req, status::not_found, "not_found",
                                  "there is no account named '" + it->second + "'",

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "storage/bouts.hpp"
+#include "storage/leagues.hpp"
 #include "storage/models.hpp"
 #include "storage/pairings.hpp"
 #include "utc_time.hpp"
@@ -42,6 +43,7 @@ std::optional<finish_outcome> finish_bout(transaction& t, row_id id, const stora
   const auto ended = bouts::finish(t, id, r, engine_version, now);
   if (!ended) return std::nullopt;
   finish_outcome out;
+  if (ended->match_id) pairings::lock_match(t, *ended->match_id);  // the other leg may end now too
   if (ended->match_id && bouts::done_legs(t, *ended->match_id).size() == 2) {
     complete_match(t, *ended->match_id, now);
     out.match_completed = ended->match_id;
@@ -53,6 +55,7 @@ bool fail_bout(transaction& t, row_id id, const std::string& error, int max_atte
   const auto ended = bouts::fail(t, id, error, now);
   if (!ended) return false;
   if (ended->match_id) {
+    pairings::lock_match(t, *ended->match_id);
     // A match with a failed leg cannot be rated: void it and drop its other leg.
     pairings::void_match(t, *ended->match_id, now);
     bouts::fail_queued_of_match(t, *ended->match_id, "cancelled: the other bout of its match failed", now);
@@ -102,13 +105,32 @@ std::optional<row_id> book_pairing(transaction& t, const ladder_settings& s, row
   return match_id;
 }
 
+namespace {
+
+// A league bout's end and its season's next step (leagues::advance_leagues)
+// are ordered the same way on every node: the step after sees the result, and
+// its clock reading (the next round's `created`) comes after the `finished`.
+// Taken before the clock is read.
+void lock_seasons_of(transaction& t, row_id bout_id) {
+  const auto b = bouts::find(t, bout_id);
+  if (b && b->spec.kind == storage::bout_kind::league) storage::leagues::lock_seasons(t);
+}
+
+}  // namespace
+
 std::optional<finish_outcome> finish_bout(storage::database& db, row_id id, const storage::stored_result& r,
                                           const std::string& engine_version) {
-  return db.write([&](transaction& t) { return finish_bout(t, id, r, engine_version, utc_now_text()); });
+  return db.write([&](transaction& t) {
+    lock_seasons_of(t, id);
+    return finish_bout(t, id, r, engine_version, utc_now_text());
+  });
 }
 
 bool fail_bout(storage::database& db, row_id id, const std::string& error, int max_attempts) {
-  return db.write([&](transaction& t) { return fail_bout(t, id, error, max_attempts, utc_now_text()); });
+  return db.write([&](transaction& t) {
+    lock_seasons_of(t, id);
+    return fail_bout(t, id, error, max_attempts, utc_now_text());
+  });
 }
 
 std::optional<storage::model_record> retire_model(storage::database& db, row_id id) {

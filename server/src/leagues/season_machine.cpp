@@ -109,7 +109,11 @@ league_progress advance_leagues(transaction& t, utc_ms now) {
 }
 
 league_progress advance_leagues(storage::database& db) {
-  return db.write([](transaction& t) { return advance_leagues(t, utc_now()); });
+  return db.write([](transaction& t) {
+    // Before the clock is read: see ladder::finish_bout.
+    storage::leagues::lock_seasons(t);
+    return advance_leagues(t, utc_now());
+  });
 }
 
 }  // namespace soda::server::leagues

@@ -44,6 +44,10 @@ std::optional<account> by_token(sql::transaction& t, const std::string& token_ha
                      {hash_value(t, token_hash)}));
 }
 
+void lock(sql::transaction& t, row_id account_id) {
+  if (t.dialect() == sql::dialect::postgresql) t.run("SELECT id FROM accounts WHERE id = ? FOR UPDATE", {account_id});
+}
+
 std::optional<account> by_name(sql::transaction& t, const std::string& name) {
   return first(t.run("SELECT id, name, created FROM accounts WHERE name = ?", {name}));
 }

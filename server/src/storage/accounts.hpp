@@ -14,5 +14,9 @@ namespace soda::server::storage::accounts {
 std::optional<account> create(sql::transaction& t, const std::string& name, const std::string& token_hash);
 std::optional<account> by_token(sql::transaction& t, const std::string& token_hash);
 std::optional<account> by_name(sql::transaction& t, const std::string& name);
+// Holds the account's row until the transaction ends, so a limit counted over
+// its rows (uploads, queued bouts) and the insert it allows are one step
+// (PostgreSQL: FOR UPDATE; SQLite's write transactions already run one at a time).
+void lock(sql::transaction& t, row_id account_id);
 
 }  // namespace soda::server::storage::accounts

@@ -1,5 +1,6 @@
 #include "storage/bouts.hpp"
 
+#include "storage/accounts.hpp"
 #include "storage/values.hpp"
 
 namespace soda::server::storage::bouts {
@@ -84,11 +85,11 @@ row_id insert(sql::transaction& t, const new_bout& b, const std::string& now) {
 
 std::optional<row_id> insert_within(sql::transaction& t, const new_bout& b, int max_queued,
                                     const std::string& now) {
-  // One write transaction holds the check and the insert together: SQLite's
-  // takes the write lock at BEGIN. PostgreSQL's form first locks the
-  // requester's account row (SELECT ... FROM accounts WHERE id = ? FOR UPDATE).
-  if (b.spec.requested_by && active_of_requester(t, *b.spec.requested_by) >= max_queued) {
-    return std::nullopt;
+  // One write transaction holds the check and the insert together (the
+  // requester's row is held meanwhile, see accounts::lock).
+  if (b.spec.requested_by) {
+    accounts::lock(t, *b.spec.requested_by);
+    if (active_of_requester(t, *b.spec.requested_by) >= max_queued) return std::nullopt;
   }
   return insert(t, b, now);
 }
@@ -128,14 +129,21 @@ int queue_depth(sql::transaction& t) {
 }
 
 std::optional<bout_record> claim_next(sql::transaction& t, bool live_ok, const std::string& now) {
-  // PostgreSQL: the inner SELECT takes FOR UPDATE SKIP LOCKED.
+  // PostgreSQL: the inner SELECT skips the rows other sessions' claims hold,
+  // so concurrent workers never wait on, or take, the same bout. SQLite's
+  // write transaction already runs one claim at a time.
   static constexpr char pick[] =
       "UPDATE bouts SET status = 'running', attempts = attempts + 1, started = ? WHERE id = "
       "(SELECT id FROM bouts WHERE status = 'queued' ";
   static constexpr char tail[] = "ORDER BY priority, id LIMIT 1) RETURNING id";
+  static constexpr char pg_tail[] = "ORDER BY priority, id LIMIT 1 FOR UPDATE SKIP LOCKED) RETURNING id";
+  const bool pg = t.dialect() == sql::dialect::postgresql;
   static constexpr auto any = join(pick, tail);
   static constexpr auto not_live = join(pick, "AND live = 0 ", tail);
-  const auto picked = live_ok ? t.run(any, {now}) : t.run(not_live, {now});
+  static constexpr auto pg_any = join(pick, pg_tail);
+  static constexpr auto pg_not_live = join(pick, "AND live = 0 ", pg_tail);
+  const auto picked = live_ok ? t.run(pg ? std::string_view(pg_any) : std::string_view(any), {now})
+                              : t.run(pg ? std::string_view(pg_not_live) : std::string_view(not_live), {now});
   if (picked.empty()) return std::nullopt;
   return find(t, picked.front().int64(0));
 }

@@ -1,9 +1,12 @@
 #include "storage/database.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include <spdlog/spdlog.h>
 
+#include "storage/postgres/migrations.hpp"
+#include "storage/sql/postgres_connection.hpp"
 #include "storage/sql/sqlite_connection.hpp"
 
 namespace soda::server::storage {
@@ -11,6 +14,31 @@ namespace {
 
 bool is_postgres_url(const std::string& s) {
   return s.starts_with("postgresql://") || s.starts_with("postgres://");
+}
+
+// The URL as a log line or an error may show it: without a password.
+std::string redacted(const std::string& url) {
+  const auto scheme_end = url.find("://");
+  const auto at = url.find('@');
+  if (scheme_end == std::string::npos || at == std::string::npos) return url;
+  const auto colon = url.find(':', scheme_end + 3);
+  if (colon == std::string::npos || colon > at) return url;
+  return url.substr(0, colon) + ":***" + url.substr(at);
+}
+
+std::unique_ptr<database> open_postgres_database(const std::string& url, std::size_t connections) {
+  const std::string label = redacted(url);
+  try {
+    std::vector<std::unique_ptr<sql::connection>> pool;
+    pool.push_back(sql::open_postgres(url));
+    const int version = postgres::migrate(*pool.front());
+    for (std::size_t i = 1; i < connections; ++i) pool.push_back(sql::open_postgres(url));
+    spdlog::info("database {}: PostgreSQL, schema version {}, {} connections", label, version,
+                 pool.size());
+    return std::make_unique<database>(std::move(pool));
+  } catch (const sql::error& e) {
+    throw std::runtime_error("cannot open the PostgreSQL database " + label + ": " + e.what());
+  }
 }
 
 }  // namespace
@@ -39,11 +67,10 @@ void migrate_sqlite(sql::connection& c, std::span<const migration> migrations,
 }
 
 std::unique_ptr<database> database::open(const std::string& path_or_url,
-                                         std::span<const migration> migrations) {
+                                         std::span<const migration> migrations,
+                                         open_options options) {
   if (is_postgres_url(path_or_url)) {
-    // Wired at merge: sql::open_postgres(url), a pool, migrations/postgresql/.
-    throw std::runtime_error(
-        "--db postgresql://... is not built into this server yet: give a SQLite file path");
+    return open_postgres_database(path_or_url, std::max<std::size_t>(1, options.postgres_connections));
   }
   try {
     auto c = sql::open_sqlite(path_or_url);
@@ -80,8 +107,8 @@ database::lease::~lease() {
 }
 
 int database::schema_version() {
-  if (dialect_ != sql::dialect::sqlite) return 0;
   lease l(*this);
+  if (dialect_ == sql::dialect::postgresql) return postgres::schema_version(l.conn());
   return sqlite_schema_version(l.conn());
 }
 

@@ -7,7 +7,9 @@
 // migrations/NNNN_*.sql each run in a transaction with the `PRAGMA
 // user_version` that records them, so a crash leaves the file at a whole
 // version, and a file from a newer server is refused rather than guessed at.
-// PostgreSQL brings a small pool and its own migrations (not built yet).
+// PostgreSQL: `postgres_connections` sessions, opened at once so a wrong URL
+// fails at start-up, and migrations/postgresql/ (postgres/migrations.hpp),
+// which several nodes starting together apply once.
 //
 // read() and write() run a function on an sql::transaction and commit when it
 // returns; a throw rolls back, so a unit of work is all or nothing. Safe to
@@ -16,6 +18,7 @@
 
 #include <chrono>
 #include <condition_variable>
+#include <cstddef>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -29,12 +32,18 @@
 
 namespace soda::server::storage {
 
+struct open_options {
+  std::size_t postgres_connections = 8;  // --db-connections; SQLite always has one
+};
+
 class database {
  public:
   // Throws std::runtime_error with a plain sentence when the database cannot
-  // be opened or its schema is newer than this server's.
+  // be opened or its schema is newer than this server's. `migrations` are
+  // SQLite's; PostgreSQL has its own list.
   static std::unique_ptr<database> open(const std::string& path_or_url,
-                                        std::span<const migration> migrations = embedded_migrations());
+                                        std::span<const migration> migrations = embedded_migrations(),
+                                        open_options options = {});
 
   // The connections to lend, all of one engine; open() builds them.
   explicit database(std::vector<std::unique_ptr<sql::connection>> connections);

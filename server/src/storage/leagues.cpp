@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "storage/postgres/migrations.hpp"
 #include "storage/values.hpp"
 #include "utc_time.hpp"
 
@@ -79,6 +80,11 @@ std::string round_due(const std::string& start_at, int round_interval, int round
   const auto start = parse_utc(start_at);
   if (!start) return start_at;  // stored by format_utc: does not happen
   return format_utc(*start + std::chrono::seconds(std::int64_t{round - 1} * round_interval));
+}
+
+void lock_seasons(sql::transaction& t) {
+  if (t.dialect() == sql::dialect::postgresql)
+    t.run("SELECT pg_advisory_xact_lock(?)", {postgres::season_lock_key});
 }
 
 std::optional<league_record> create(sql::transaction& t, const new_league& l, int max_active) {

@@ -27,6 +27,11 @@ namespace soda::server::storage::leagues {
 std::string round_due(const std::string& start_at, int round_interval, int round);
 
 // Nothing when the owner already has `max_active` open or running leagues.
+// Orders this transaction after every other that took the lock and before
+// every later one, until it ends: on PostgreSQL a transaction advisory lock,
+// on SQLite nothing (its write transactions run one at a time already).
+void lock_seasons(sql::transaction& t);
+
 std::optional<league_record> create(sql::transaction& t, const new_league& l, int max_active);
 std::optional<league_record> find(sql::transaction& t, row_id id);
 // Newest first.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "storage/accounts.hpp"
 #include "storage/values.hpp"
 
 namespace soda::server::storage::models {
@@ -43,6 +44,7 @@ std::variant<model_record, upload_refusal> insert(sql::transaction& t, const new
                                                   rating_prior prior, utc_ms now) {
   if (const auto dup = by_hash(t, m.hash)) return upload_refusal{duplicate_model{*dup}};
   if (quota) {
+    accounts::lock(t, m.owner_id);  // the count and the insert are one step
     // The oldest upload inside the window decides when the next one is allowed.
     const auto since = format_utc(now - quota->window);
     const auto r = t.run("SELECT count(*), min(created) FROM models WHERE owner_id = ? AND created > ?",

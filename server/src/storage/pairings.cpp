@@ -184,6 +184,10 @@ int reopen_stale_bookings(sql::transaction& t, const std::string& engine_version
                               .changes);
 }
 
+void lock_match(sql::transaction& t, row_id match_id) {
+  if (t.dialect() == sql::dialect::postgresql) t.run("SELECT id FROM matches WHERE id = ? FOR UPDATE", {match_id});
+}
+
 row_id insert_match(sql::transaction& t, bout_kind kind, row_id a_id, row_id b_id, row_id pairing_id) {
   return t.run("INSERT INTO matches(kind, a_id, b_id, pairing_id) VALUES (?, ?, ?, ?) RETURNING id",
                {name(kind), a_id, b_id, pairing_id})

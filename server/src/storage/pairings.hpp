@@ -49,6 +49,10 @@ void reopen_booked_of(sql::transaction& t, row_id model_id);
 int reopen_stale_bookings(sql::transaction& t, const std::string& engine_version);
 
 // ---- matches
+// Holds the match's row until the transaction ends, so the two legs' results,
+// stored by two workers at once, are counted one after the other (PostgreSQL:
+// FOR UPDATE; SQLite's write transactions already run one at a time).
+void lock_match(sql::transaction& t, row_id match_id);
 row_id insert_match(sql::transaction& t, bout_kind kind, row_id a_id, row_id b_id, row_id pairing_id);
 struct pending_match {
   row_id a_id = 0, b_id = 0;

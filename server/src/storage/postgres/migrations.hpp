@@ -23,6 +23,7 @@ std::span<const migration> postgres_migrations();
 // The advisory lock keys of the database (one place for all of them, so two
 // uses never share a key by accident): pg_advisory_lock takes a bigint.
 constexpr std::int64_t migration_lock_key = 0x50da'5000'0000'0001;  // "soda" schema changes
+constexpr std::int64_t season_lock_key = 0x50da'5000'0000'0002;     // league seasons (leagues::lock_seasons)
 
 // Applies what is missing; returns the schema version after. Throws
 // sql::error, or std::runtime_error when the database is newer than `migrations`.

@@ -17,6 +17,7 @@ option(SODA_BUILD_TESTS "Build the tests" ON)
 option(SODA_BUILD_BENCH "Build the benchmarks" ON)
 option(SODA_BUILD_SERVER "Build the tournament server" ON)
 option(SODA_BUILD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(SODA_TEST_POSTGRES_PASS "Register the server tests a second time, on PostgreSQL (pg.*)" ON)
 set(SODA_SHARED_MODELS "${CMAKE_SOURCE_DIR}/../shared/models" CACHE PATH
     "Folder of real SodaConstructor models; tests that need it skip when absent")
 set(SODA_SHARED_REFERENCE "${CMAKE_SOURCE_DIR}/../shared/reference" CACHE PATH

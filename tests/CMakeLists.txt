@@ -93,6 +93,12 @@ if(SODA_BUILD_SERVER)
     <boost/asio.hpp> <boost/beast/core.hpp> <boost/beast/http.hpp> <boost/beast/websocket.hpp>
     <nlohmann/json.hpp> <gtest/gtest.h>)
   gtest_discover_tests(server_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  # The same tests again on PostgreSQL (server_fixture.hpp, test_database);
+  # each skips when no server is given (SODASUMO_TEST_POSTGRES).
+  if(SODA_TEST_POSTGRES_PASS)
+    gtest_discover_tests(server_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "pg."
+      PROPERTIES TIMEOUT 300 ENVIRONMENT SODASUMO_TEST_BACKEND=postgresql)
+  endif()
 endif()
 
 # The long tests start first under ctest -j2 (test_costs.cmake); after the

@@ -330,6 +330,8 @@ TEST_F(ApiTest, BoutListsPageByOffsetNewestFirst) {
 }
 
 TEST_F(ApiTest, ATamperedResultIsAnErrorNotADifferentReplay) {
+  SODA_SQLITE_ONLY();  // works on the SQLite file itself (its locks, triggers, PRAGMAs or SQL)
+
   start();
   const auto token = register_account(port, "alice");
   const auto a = upload(port, token, xml("inchworm")).json()["id"].get<int>();

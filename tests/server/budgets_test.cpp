@@ -409,7 +409,7 @@ TEST(Budgets, KillNineDuringWritesLosesNothingThatWasAnswered) {
     for (auto& w : writers) w.join();
     ASSERT_TRUE(enough);
   }
-  {
+  if (!testing_postgres()) {
     SQLite::Database raw(db.string());
     EXPECT_EQ(raw.execAndGet("PRAGMA integrity_check").getString(), "ok");
   }
@@ -422,9 +422,8 @@ TEST(Budgets, KillNineDuringWritesLosesNothingThatWasAnswered) {
     EXPECT_EQ(r.body, s.xml) << "model " << s.id;
   }
   // The placement matches booked with each upload are there, none half-written.
-  SQLite::Database raw(db.string());
-  EXPECT_EQ(raw.execAndGet("SELECT count(*) FROM bouts WHERE kind = 'placement' AND left_id NOT IN "
-                           "(SELECT id FROM models)").getInt(),
+  EXPECT_EQ(query_int(*open_raw(db), "SELECT count(*) FROM bouts WHERE kind = 'placement' AND left_id NOT IN "
+                                     "(SELECT id FROM models)"),
             0);
 }
 

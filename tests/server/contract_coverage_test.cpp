@@ -126,6 +126,8 @@ TEST_F(ContractCoverage, BothWebSocketRoutesRefuseAViewerOverTheLimit) {
 }
 
 TEST_F(ContractCoverage, WritesAnswerBusyWhileAnotherProcessHoldsTheDatabase) {
+  SODA_SQLITE_ONLY();  // works on the SQLite file itself (its locks, triggers, PRAGMAs or SQL)
+
   start();
   const auto token = register_account(port, "alice");
   const auto a = upload_id(token, "pocket_tripod");

@@ -9,22 +9,22 @@
 #include <set>
 #include <sstream>
 
-#include <SQLiteCpp/Database.h>
-#include <SQLiteCpp/Statement.h>
-
 #include "server_fixture.hpp"
 
 namespace {
 
 using namespace soda::test;
 
-int count(SQLite::Database& db, const std::string& sql) { return db.execAndGet(sql).getInt(); }
+using soda::server::storage::sql::connection;
 
-// The ladder's invariants, checked straight on the file.
+std::int64_t count(connection& db, const std::string& sql) { return query_int(db, sql); }
+
+// The ladder's invariants, checked straight on the rows.
 // After a kill -9 bouts may be left running (the next start requeues them);
 // after a clean stop none is.
 void expect_consistent_ladder(const std::filesystem::path& db_path, bool stopped_cleanly) {
-  SQLite::Database db(db_path.string());
+  auto raw = open_raw(db_path);
+  connection& db = *raw;
   if (stopped_cleanly) {
     EXPECT_EQ(count(db, "SELECT count(*) FROM bouts WHERE status = 'running'"), 0);
   }
@@ -34,7 +34,7 @@ void expect_consistent_ladder(const std::filesystem::path& db_path, bool stopped
             0);
   // Each pairing has one fact at most, and every done match is its pairing's.
   EXPECT_EQ(count(db, "SELECT count(*) FROM (SELECT pairing_id FROM matches WHERE status = 'done' "
-                      "GROUP BY pairing_id HAVING count(*) > 1)"),
+                      "GROUP BY pairing_id HAVING count(*) > 1) AS twice"),
             0);
   EXPECT_EQ(count(db, "SELECT count(*) FROM matches m WHERE status = 'done' AND NOT EXISTS "
                       "(SELECT 1 FROM pairings p WHERE p.match_id = m.id AND p.status = 'done')"),
@@ -42,19 +42,19 @@ void expect_consistent_ladder(const std::filesystem::path& db_path, bool stopped
   // A crash may land between a fact and its refit (the next start refits);
   // after a clean stop each model's counters are exactly its done matches.
   if (!stopped_cleanly) return;
-  SQLite::Statement q(db,
+  const auto rows = db.run(
                       "SELECT id, matches, wins, draws, losses, "
                       "(SELECT count(*) FROM matches x WHERE x.status = 'done' AND (x.a_id = m.id OR x.b_id = m.id)), "
                       "(SELECT count(*) FROM matches x WHERE x.status = 'done' AND "
                       "((x.a_id = m.id AND x.outcome = 1) OR (x.b_id = m.id AND x.outcome = 0))) "
-                      "FROM models m");
+                      "FROM models m").rows;
   int models = 0;
-  while (q.executeStep()) {
+  for (const auto& q : rows) {
     ++models;
-    const int matches = q.getColumn(1).getInt();
-    EXPECT_EQ(matches, q.getColumn(5).getInt()) << "model " << q.getColumn(0).getInt();
-    EXPECT_EQ(q.getColumn(2).getInt(), q.getColumn(6).getInt()) << "model " << q.getColumn(0).getInt();
-    EXPECT_EQ(q.getColumn(2).getInt() + q.getColumn(3).getInt() + q.getColumn(4).getInt(), matches);
+    const auto matches = q.int64(1);
+    EXPECT_EQ(matches, q.int64(5)) << "model " << q.int64(0);
+    EXPECT_EQ(q.int64(2), q.int64(6)) << "model " << q.int64(0);
+    EXPECT_EQ(q.int64(2) + q.int64(3) + q.int64(4), matches);
   }
   EXPECT_GT(models, 0);
 }
@@ -99,9 +99,8 @@ TEST(Crash, KillNineInTheMiddleOfBoutsLosesNoResultAndWritesNoneTwice) {
         300));
     server.kill(SIGKILL);
     EXPECT_EQ(server.wait(), 128 + SIGKILL);
-    SQLite::Database raw(db.string());
-    SQLite::Statement q(raw, "SELECT id FROM bouts WHERE status = 'running'");
-    while (q.executeStep()) interrupted.insert(q.getColumn(0).getInt());
+    for (const auto& r : open_raw(db)->run("SELECT id FROM bouts WHERE status = 'running'").rows)
+      interrupted.insert(static_cast<int>(r.int64(0)));
   }
   ASSERT_EQ(interrupted.size(), 1u);
 
@@ -124,10 +123,10 @@ TEST(Crash, KillNineInTheMiddleOfBoutsLosesNoResultAndWritesNoneTwice) {
   again.kill(SIGTERM);
   EXPECT_EQ(again.wait(), 0) << again.log();
 
-  SQLite::Database raw(db.string());
-  EXPECT_EQ(count(raw, "SELECT count(*) FROM bouts WHERE status = 'done'"), bouts);
+  auto raw = open_raw(db);
+  EXPECT_EQ(count(*raw, "SELECT count(*) FROM bouts WHERE status = 'done'"), bouts);
   for (int id : interrupted) {
-    EXPECT_EQ(count(raw, "SELECT attempts FROM bouts WHERE id = " + std::to_string(id)), 2);
+    EXPECT_EQ(count(*raw, "SELECT attempts FROM bouts WHERE id = " + std::to_string(id)), 2);
   }
 }
 
@@ -136,30 +135,35 @@ TEST(Crash, TheLadderSurvivesKillNineAndStopsCleanlyOnSigterm) {
   const auto db = dir.path() / "ladder.db";
   const std::vector<std::string> args = {"--workers", "2", "--seconds", "15", "--placement-matches", "2",
                                          "--seed-models", SODA_PROJECT_MODELS};
-  int before = 0;
+  std::int64_t before = 0, interrupted = 0;
   {
     server_process server(db, args);
     ASSERT_TRUE(wait_for([&] { return http_get(server.port(), "/api/ladder").json()["total"] == 13; }, 30));
     // Let some matches finish, then crash mid-ladder.
     ASSERT_TRUE(wait_for(
         [&] {
-          SQLite::Database raw(db.string());
-          return count(raw, "SELECT count(*) FROM matches WHERE status = 'done'") >= 4;
+          auto raw = open_raw(db);
+          return count(*raw, "SELECT count(*) FROM matches WHERE status = 'done'") >= 4;
         },
         120));
     server.kill(SIGKILL);
     server.wait();
-    SQLite::Database raw(db.string());
-    before = count(raw, "SELECT count(*) FROM matches WHERE status = 'done'");
+    auto raw = open_raw(db);
+    before = count(*raw, "SELECT count(*) FROM matches WHERE status = 'done'");
+    // Headless bouts take milliseconds, so the kill may land between two.
+    interrupted = count(*raw, "SELECT count(*) FROM bouts WHERE status = 'running'");
   }
+  RecordProperty("interrupted_bouts", static_cast<int>(interrupted));
   expect_consistent_ladder(db, false);
   {
     server_process server(db, args);
-    EXPECT_NE(server.log().find("back in the queue"), std::string::npos) << server.log();
+    if (interrupted > 0) {
+      EXPECT_NE(server.log().find("back in the queue"), std::string::npos) << server.log();
+    }
     ASSERT_TRUE(wait_for(
         [&] {
-          SQLite::Database raw(db.string());
-          return count(raw, "SELECT count(*) FROM matches WHERE status = 'done'") >= before + 4;
+          auto raw = open_raw(db);
+          return count(*raw, "SELECT count(*) FROM matches WHERE status = 'done'") >= before + 4;
         },
         120));
     server.kill(SIGTERM);
@@ -167,9 +171,9 @@ TEST(Crash, TheLadderSurvivesKillNineAndStopsCleanlyOnSigterm) {
     EXPECT_NE(server.log().find("stopped"), std::string::npos);
   }
   expect_consistent_ladder(db, true);
-  SQLite::Database raw(db.string());
+  auto raw = open_raw(db);
   // The seed ran twice but uploaded each creature once.
-  EXPECT_EQ(count(raw, "SELECT count(*) FROM models"), 13);
+  EXPECT_EQ(count(*raw, "SELECT count(*) FROM models"), 13);
 }
 
 }  // namespace

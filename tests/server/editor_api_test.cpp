@@ -328,16 +328,23 @@ TEST_F(EditorApiTest, LadderSearchFiltersByNameOrOwnerIgnoringCase) {
   upload_id(ulla, xml_of("inchworm"), "/api/models?name=Alpha%20Worm");
   upload_id(ulla, xml_of("pocket_tripod"), "/api/models?name=beta");
   upload_id(vik, xml_of("tumbling_cube"), "/api/models?name=gamma");
-  const auto all = http_get(port, "/api/ladder").json();
+  // Each upload refits the ladder a moment later, so a rank is only comparable
+  // with one of the same generation (the same snapshot of the ladder).
+  nlohmann::json all, q;
+  ASSERT_TRUE(wait_for(
+      [&] {
+        all = http_get(port, "/api/ladder").json();
+        q = http_get(port, "/api/ladder?q=ALPHA").json();
+        return all["generation"] == q["generation"];
+      },
+      10));
   ASSERT_EQ(all["total"], 3);
-
-  auto q = http_get(port, "/api/ladder?q=ALPHA").json();
   EXPECT_EQ(q["total"], 1);
   ASSERT_EQ(q["ladder"].size(), 1u);
   EXPECT_EQ(q["ladder"][0]["model"]["name"], "Alpha Worm");
   for (const auto& e : all["ladder"]) {
     if (e["model"]["name"] == "Alpha Worm") {
-      EXPECT_EQ(q["ladder"][0]["rank"], e["rank"]);  // its rank on the whole ladder
+      EXPECT_EQ(q["ladder"][0]["rank"], e["rank"]) << all.dump() << "\n" << q.dump();  // on the whole ladder
     }
   }
   q = http_get(port, "/api/ladder?q=viktor").json();

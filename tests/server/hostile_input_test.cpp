@@ -289,6 +289,8 @@ TEST_F(HostileInputTest, IntegersBeyondTheirRangeAreRefusedNeverTruncated) {
 }
 
 TEST_F(HostileInputTest, ALockedDatabaseIsA503NotAnAbort) {
+  SODA_SQLITE_ONLY();  // works on the SQLite file itself (its locks, triggers, PRAGMAs or SQL)
+
   SQLite::Database holder(db().string(), SQLite::OPEN_READWRITE);
   // The server may be writing as the test starts (the ladder's first fit):
   // wait for it, as the server itself would.
@@ -316,6 +318,8 @@ TEST_F(HostileInputTest, ALockedDatabaseIsA503NotAnAbort) {
 // league name stored raw. Every listing of them aborted the restarted server;
 // migration 0004 repairs them when the server starts.
 TEST(StoredNames, NamesThatAreNotUtf8AreRepairedOnStart) {
+  SODA_SQLITE_ONLY();  // works on the SQLite file itself (its locks, triggers, PRAGMAs or SQL)
+
   temp_dir dir;
   const auto path = dir.path() / "old.db";
   const std::string xml = read_text(project_model_path("bulldozer"));

@@ -42,6 +42,8 @@ struct LadderStoreTest : soda::test::store_fixture {
 };
 
 TEST_F(LadderStoreTest, APairingIsBookedOnceEvenByRawSql) {
+  SODA_SQLITE_ONLY();  // works on the SQLite file itself (its locks, triggers, PRAGMAs or SQL)
+
   store s(db, {});
   add_models(s, 3);
   const auto match = s.book_pairing(1, 2, false, "e");
@@ -196,6 +198,7 @@ TEST_F(LadderStoreTest, FactsOfAnOlderEngineShowAsStaleUntilReplayed) {
 }
 
 TEST_F(LadderStoreTest, AnOldDatabaseCollapsesRepeatsToOneFactAndReportsDisagreements) {
+  SODA_SQLITE_ONLY();  // an old SQLite file, migrated
   {
     // As a server before migration 0005 left it.
     const auto old = database::open(db, embedded_migrations().first(3));

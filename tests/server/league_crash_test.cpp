@@ -11,9 +11,6 @@
 #include <thread>
 #include <vector>
 
-#include <SQLiteCpp/Database.h>
-#include <SQLiteCpp/Statement.h>
-
 #include "utc_time.hpp"
 #include "server_fixture.hpp"
 
@@ -22,7 +19,9 @@ namespace {
 using namespace soda::test;
 using nlohmann::json;
 
-int count(SQLite::Database& db, const std::string& sql) { return db.execAndGet(sql).getInt(); }
+std::int64_t count(soda::server::storage::sql::connection& db, const std::string& sql) {
+  return query_int(db, sql);
+}
 
 TEST(LeagueCrash, AKilledServerResumesTheSeasonAndPlaysNoFixtureTwice) {
   temp_dir dir;
@@ -67,11 +66,11 @@ TEST(LeagueCrash, AKilledServerResumesTheSeasonAndPlaysNoFixtureTwice) {
   // lands in one; bouts played straight are over in milliseconds and may not.
   std::vector<int> interrupted;
   {
-    SQLite::Database raw(db.string());
-    EXPECT_EQ(count(raw, "SELECT status = 'running' FROM leagues WHERE id = " + std::to_string(id)), 1);
-    EXPECT_EQ(count(raw, "SELECT count(*) FROM league_fixtures"), 12);
-    SQLite::Statement q(raw, "SELECT id FROM bouts WHERE kind = 'league' AND status = 'running'");
-    while (q.executeStep()) interrupted.push_back(q.getColumn(0).getInt());
+    auto raw = open_raw(db);
+    EXPECT_EQ(count(*raw, "SELECT status = 'running' FROM leagues WHERE id = " + std::to_string(id)), 1);
+    EXPECT_EQ(count(*raw, "SELECT count(*) FROM league_fixtures"), 12);
+    for (const auto& r : raw->run("SELECT id FROM bouts WHERE kind = 'league' AND status = 'running'").rows)
+      interrupted.push_back(static_cast<int>(r.int64(0)));
   }
   RecordProperty("interrupted_bouts", static_cast<int>(interrupted.size()));
   // Rounds fall due while nothing runs.
@@ -87,22 +86,22 @@ TEST(LeagueCrash, AKilledServerResumesTheSeasonAndPlaysNoFixtureTwice) {
   again.kill(SIGTERM);
   EXPECT_EQ(again.wait(), 0) << again.log();
 
-  SQLite::Database raw(db.string());
-  EXPECT_EQ(count(raw, "SELECT count(*) FROM league_fixtures WHERE bout_id IS NULL"), 0);
-  EXPECT_EQ(count(raw, "SELECT count(DISTINCT bout_id) FROM league_fixtures"), 12);
-  EXPECT_EQ(count(raw, "SELECT count(*) FROM bouts WHERE kind = 'league'"), 12);
-  EXPECT_EQ(count(raw, "SELECT count(*) FROM bouts WHERE kind = 'league' AND status = 'done'"), 12);
-  EXPECT_EQ(count(raw, "SELECT count(*) FROM bouts b WHERE kind = 'league' AND NOT EXISTS "
+  auto raw = open_raw(db);
+  EXPECT_EQ(count(*raw, "SELECT count(*) FROM league_fixtures WHERE bout_id IS NULL"), 0);
+  EXPECT_EQ(count(*raw, "SELECT count(DISTINCT bout_id) FROM league_fixtures"), 12);
+  EXPECT_EQ(count(*raw, "SELECT count(*) FROM bouts WHERE kind = 'league'"), 12);
+  EXPECT_EQ(count(*raw, "SELECT count(*) FROM bouts WHERE kind = 'league' AND status = 'done'"), 12);
+  EXPECT_EQ(count(*raw, "SELECT count(*) FROM bouts b WHERE kind = 'league' AND NOT EXISTS "
                        "(SELECT 1 FROM league_fixtures f WHERE f.bout_id = b.id)"),
             0);
   // An interrupted bout was played again under the same row and link.
   for (int bout : interrupted) {
     const auto b = std::to_string(bout);
-    EXPECT_EQ(count(raw, "SELECT attempts FROM bouts WHERE id = " + b), 2) << "bout " << b;
-    EXPECT_EQ(count(raw, "SELECT count(*) FROM league_fixtures WHERE bout_id = " + b), 1) << "bout " << b;
+    EXPECT_EQ(count(*raw, "SELECT attempts FROM bouts WHERE id = " + b), 2) << "bout " << b;
+    EXPECT_EQ(count(*raw, "SELECT count(*) FROM league_fixtures WHERE bout_id = " + b), 1) << "bout " << b;
   }
   // Each bout is the fixture it is linked to.
-  EXPECT_EQ(count(raw, "SELECT count(*) FROM league_fixtures f JOIN bouts b ON b.id = f.bout_id "
+  EXPECT_EQ(count(*raw, "SELECT count(*) FROM league_fixtures f JOIN bouts b ON b.id = f.bout_id "
                        "WHERE b.left_id <> f.left_id OR b.right_id <> f.right_id"),
             0);
 }

@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include "server_fixture.hpp"
 #include "storage/sql/postgres_connection.hpp"
 
 namespace soda::test {
@@ -55,6 +56,8 @@ struct postgres_fixture : ::testing::Test {
   std::optional<postgres_schema> schema;
 
   void SetUp() override {
+    // These tests talk to PostgreSQL themselves, whichever pass runs them.
+    if (testing_postgres()) GTEST_SKIP() << "runs in the SQLite pass already";
     const char* url = postgres_server_url();
     if (!url) GTEST_SKIP() << "SODASUMO_TEST_POSTGRES is not set (scripts/postgres.sh start)";
     schema.emplace(url);

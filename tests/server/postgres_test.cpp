@@ -206,7 +206,7 @@ TEST_F(PostgresTest, MigrationsApplyOnceAndASecondRunChangesNothing) {
   EXPECT_EQ(postgres::migrate(*c), newest);
   EXPECT_EQ(c->run("SELECT count(*) FROM schema_migrations").front().int64(0),
             static_cast<std::int64_t>(postgres::postgres_migrations().size()));
-  EXPECT_EQ(c->run("SELECT count(*) FROM pg_locks WHERE locktype = 'advisory'").front().int64(0), 0);
+  EXPECT_EQ(c->run("SELECT count(*) FROM pg_locks WHERE locktype = 'advisory' AND pid = pg_backend_pid()").front().int64(0), 0);
 }
 
 TEST_F(PostgresTest, TwoNodesMigratingAtOnceApplyEachMigrationOnce) {

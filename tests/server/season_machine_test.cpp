@@ -138,6 +138,8 @@ TEST_F(SeasonMachineTest, TooFewEntriesCancelAndARecurringSeasonIsFollowed) {
 }
 
 TEST_F(SeasonMachineTest, EachBoutKindIsWrittenByTheOneInsert) {
+  SODA_SQLITE_ONLY();  // works on the SQLite file itself (its locks, triggers, PRAGMAs or SQL)
+
   // A challenge, a ladder match's two legs, a placement match's and a league
   // round's: all read back as they were asked for, their text as the API's.
   bout_spec challenge{bout_kind::challenge, 1, 2, soda::ruleset::classic, 7, soda::direction::mirrored,

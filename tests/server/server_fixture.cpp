@@ -9,11 +9,17 @@
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
+#include <map>
+#include <mutex>
 #include <random>
 #include <sstream>
 #include <stdexcept>
 
+#include <gtest/gtest.h>
 #include <spdlog/spdlog.h>
+
+#include "postgres_fixture.hpp"
+#include "storage/sql/sqlite_connection.hpp"
 
 extern char** environ;
 
@@ -31,10 +37,56 @@ temp_dir::~temp_dir() {
   std::filesystem::remove_all(path_, ec);
 }
 
+bool testing_postgres() {
+  static const bool on = [] {
+    const char* backend = std::getenv("SODASUMO_TEST_BACKEND");
+    return backend && std::string_view(backend) == "postgresql";
+  }();
+  return on;
+}
+
+namespace {
+
+// Without a PostgreSQL server to run on, the PostgreSQL pass skips every test.
+class backend_environment : public ::testing::Environment {
+ public:
+  void SetUp() override {
+    if (testing_postgres() && !postgres_server_url())
+      GTEST_SKIP() << "SODASUMO_TEST_BACKEND=postgresql needs SODASUMO_TEST_POSTGRES (scripts/postgres.sh)";
+  }
+};
+[[maybe_unused]] const auto* const backend_env =
+    ::testing::AddGlobalTestEnvironment(new backend_environment);
+
+}  // namespace
+
+std::string test_database(const std::filesystem::path& sqlite_path) {
+  if (!testing_postgres()) return sqlite_path.string();
+  // Schemas live until the process ends; ctest runs one test per process.
+  static std::mutex mutex;
+  static std::map<std::string, std::unique_ptr<postgres_schema>> schemas;
+  std::scoped_lock lock(mutex);
+  auto& schema = schemas[sqlite_path.string()];
+  if (!schema) schema = std::make_unique<postgres_schema>(postgres_server_url());
+  return schema->url();
+}
+
+std::unique_ptr<server::storage::sql::connection> open_raw(const std::filesystem::path& db) {
+  if (testing_postgres()) return server::storage::sql::open_postgres(test_database(db));
+  return server::storage::sql::open_sqlite(db.string());
+}
+
+std::int64_t query_int(server::storage::sql::connection& c, std::string_view statement) {
+  const auto rows = c.run(statement).rows;
+  if (rows.empty()) throw std::runtime_error("no row from " + std::string(statement));
+  return rows.front().int64(0);
+}
+
 server::config test_config(const std::filesystem::path& db) {
   server::config c;
   c.listen = "127.0.0.1:0";
-  c.database = db.string();
+  c.database = test_database(db);
+  c.db_connections = 4;
   c.workers = 2;
   c.io_threads = 2;
   c.ladder_settings.seconds = 10;  // quick bouts: the tests check plumbing, not physics
@@ -114,7 +166,7 @@ server_process::server_process(const std::filesystem::path& db, std::vector<std:
   const char* other = std::getenv("SODA_TEST_SERVER_BINARY");
   const std::string binary = other && *other ? other : SODA_SERVER_BINARY;
   std::vector<std::string> args = {binary,           "--listen",    "127.0.0.1:0",
-                                   "--db",             db.string(),   "--port-file",
+                                   "--db",             test_database(db), "--port-file",
                                    port_file.string(), "--log-level", "info"};
   args.insert(args.end(), extra.begin(), extra.end());
   std::vector<char*> argv;

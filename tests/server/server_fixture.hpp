@@ -13,6 +13,7 @@
 
 #include "app.hpp"
 #include "config.hpp"
+#include "storage/sql/connection.hpp"
 #include "test_http.hpp"
 
 namespace soda::test {
@@ -28,6 +29,30 @@ class temp_dir {
   std::filesystem::path path_;
 };
 
+// The backend the server tests run on: SQLite files, or, with
+// SODASUMO_TEST_BACKEND=postgresql, the PostgreSQL server in
+// SODASUMO_TEST_POSTGRES (scripts/postgres.sh; ctest runs every server test
+// both ways, the second under the "pg." prefix).
+bool testing_postgres();
+
+// Where a test's database lives: `sqlite_path` itself, or on PostgreSQL the URL
+// of a schema of its own, the same one each time the test names that path (a
+// server restarted on "its file" finds its data) and dropped when the test ends.
+std::string test_database(const std::filesystem::path& sqlite_path);
+
+// For the tests of SQLite's own behaviour (its file, its locks, its PRAGMAs).
+#define SODA_SQLITE_ONLY()                                                         \
+  do {                                                                             \
+    if (::soda::test::testing_postgres()) GTEST_SKIP() << "SQLite's own behaviour"; \
+  } while (false)
+
+// A connection of the test's own to test_database(db), for checks straight
+// on the rows, in SQL both engines read alike.
+std::unique_ptr<server::storage::sql::connection> open_raw(const std::filesystem::path& db);
+// The first column of the first row.
+std::int64_t query_int(server::storage::sql::connection& c, std::string_view statement);
+
+// A server config on test_database(db).
 server::config test_config(const std::filesystem::path& db);
 
 class running_server {

@@ -19,6 +19,8 @@ struct SqlConnectionTest : ::testing::Test {
   temp_dir dir;
   std::string path = (dir.path() / "sql.db").string();
 
+  void SetUp() override { SODA_SQLITE_ONLY(); }
+
   sql::error_kind kind_of(sql::connection& c, std::string_view statement) {
     try {
       c.run(statement);
@@ -126,12 +128,16 @@ TEST_F(SqlConnectionTest, MigrationsRecordTheirVersionAndANewerFileIsRefused) {
   EXPECT_EQ(database::open(path, two)->schema_version(), 2);
 }
 
-TEST_F(SqlConnectionTest, APostgresUrlNamesTheFlag) {
+TEST_F(SqlConnectionTest, AnUnreachablePostgresServerIsOneSentenceWithoutThePassword) {
   try {
-    database::open("postgresql://localhost/soda");
-    ADD_FAILURE() << "opened a PostgreSQL URL";
+    database::open("postgresql://soda:hunter2@127.0.0.1:1/soda?connect_timeout=2");
+    ADD_FAILURE() << "opened a PostgreSQL server that is not there";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("--db postgresql://"), std::string::npos) << e.what();
+    const std::string what = e.what();
+    EXPECT_NE(what.find("cannot open the PostgreSQL database postgresql://soda:***@127.0.0.1:1/"),
+              std::string::npos)
+        << what;
+    EXPECT_EQ(what.find("hunter2"), std::string::npos) << what;
   }
 }
 

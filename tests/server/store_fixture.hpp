@@ -29,7 +29,9 @@ struct test_store {
   server::ladder::ladder_settings settings;
 
   explicit test_store(const std::string& path, server::ladder::ladder_settings s = {})
-      : db(server::storage::database::open(path)), settings(s) {}
+      : db(server::storage::database::open(test_database(path), server::storage::embedded_migrations(),
+                                           {2})),
+        settings(s) {}
 
   auto create_account(const std::string& name, const std::string& hash) {
     return db->write(server::storage::accounts::create, name, hash);

@@ -16,6 +16,8 @@ using StoreTest = soda::test::store_fixture;
 using store = soda::test::test_store;
 
 TEST_F(StoreTest, MigratesToTheNewestVersionOnceAndRefusesANewerFile) {
+  SODA_SQLITE_ONLY();  // works on the SQLite file itself (its locks, triggers, PRAGMAs or SQL)
+
   EXPECT_EQ(database::open(db)->schema_version(), embedded_migrations().back().version);
   {
     SQLite::Database raw(db, SQLite::OPEN_READWRITE);
@@ -53,6 +55,8 @@ TEST_F(StoreTest, DuplicatesAndQuotaAreRefused) {
 }
 
 TEST_F(StoreTest, AResultIsWrittenOnceAndAMatchBecomesItsPairingsFact) {
+  SODA_SQLITE_ONLY();  // works on the SQLite file itself (its locks, triggers, PRAGMAs or SQL)
+
   store s(db, {});
   const auto a = s.create_account("alice", "h");
   s.insert_model(fake_model(a->id, 1), std::nullopt);

@@ -38,6 +38,7 @@ foreach(prop INCLUDE_DIRECTORIES COMPILE_DEFINITIONS COMPILE_OPTIONS LINK_LIBRAR
   endif()
 endforeach()
 target_compile_options(soda_common_fuzz PRIVATE -fsanitize=fuzzer-no-link ${soda_fuzz_compile_flags})
+set_target_properties(soda_common_fuzz PROPERTIES UNITY_BUILD OFF)  # as soda_common (common/CMakeLists.txt)
 
 add_executable(fuzz_model_loader model_loader_fuzzer.cpp)
 target_compile_options(fuzz_model_loader PRIVATE -fsanitize=fuzzer ${soda_fuzz_compile_flags})
@@ -57,6 +58,15 @@ set(soda_server_fuzz_sources "")
 foreach(src IN LISTS soda_server_sources)
   cmake_path(ABSOLUTE_PATH src BASE_DIRECTORY "${soda_server_dir}")
   list(APPEND soda_server_fuzz_sources "${src}")
+endforeach()
+# The sources server/ generates (the embedded OpenAPI document, the migration
+# lists) are generated only as its own targets' sources: compiled on their own
+# here, never #included by a unity file before they exist.
+foreach(src IN LISTS soda_server_fuzz_sources)
+  cmake_path(IS_PREFIX CMAKE_BINARY_DIR "${src}" generated)
+  if(generated)
+    set_source_files_properties("${src}" PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+  endif()
 endforeach()
 add_library(sodasumo_server_fuzz STATIC ${soda_server_fuzz_sources})
 foreach(prop INCLUDE_DIRECTORIES COMPILE_DEFINITIONS COMPILE_OPTIONS PRECOMPILE_HEADERS

@@ -40,7 +40,7 @@ command -v ccache >/dev/null 2>&1 && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=cca
 # engine and the server again under ASan + UBSan (README, Tests, has the cost).
 # No Python module: the build makes only the two fuzz targets.
 cmake -S "$root" -B "$build" -G Ninja -DSODA_BUILD_FUZZ=ON -DSODA_BUILD_TESTS=OFF \
-  -DSODA_BUILD_BENCH=OFF -DSODA_BUILD_PYTHON=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DSODA_BUILD_BENCH=OFF -DSODA_BUILD_PYTHON=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_UNITY_BUILD=ON \
   "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only -DNDEBUG" "${launcher[@]}" >/dev/null
 start=$(date +%s)
 cmake --build "$build" --target "${targets[@]}"

@@ -30,7 +30,7 @@ struct test_store {
 
   explicit test_store(const std::string& path, server::ladder::ladder_settings s = {})
       : db(server::storage::database::open(test_database(path), server::storage::embedded_migrations(),
-                                           {2})),
+                                           {4})),
         settings(s) {}
 
   auto create_account(const std::string& name, const std::string& hash) {

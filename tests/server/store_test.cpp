@@ -2,6 +2,10 @@
 // results written once, and a match's fact in one transaction.
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <thread>
+#include <vector>
+
 #include <SQLiteCpp/Database.h>
 
 #include "store_fixture.hpp"
@@ -52,6 +56,44 @@ TEST_F(StoreTest, DuplicatesAndQuotaAreRefused) {
   EXPECT_GT(wait.count(), 3500);
   EXPECT_LE(wait.count(), 3600);
   EXPECT_TRUE(std::holds_alternative<model_record>(s.insert_model(fake_model(a->id, 3), std::nullopt)));
+}
+
+// On PostgreSQL the units of work run on several connections at once: a
+// check and the insert it allows must still be one step.
+TEST_F(StoreTest, UploadsAtTheSameMomentKeepTheQuotaAndStoreACreatureOnce) {
+  store s(db, {});
+  const auto a = s.create_account("alice", "h");
+  const upload_quota quota{3, std::chrono::hours(1)};
+  constexpr int threads = 8;
+  std::atomic<int> stored{0}, over{0}, duplicates{0};
+  const auto tally = [&](const std::variant<model_record, upload_refusal>& r) {
+    if (std::holds_alternative<model_record>(r)) {
+      ++stored;
+    } else if (std::holds_alternative<over_quota>(std::get<upload_refusal>(r))) {
+      ++over;
+    } else {
+      ++duplicates;
+    }
+  };
+  {
+    std::vector<std::jthread> uploaders;
+    for (int i = 0; i < threads; ++i)
+      uploaders.emplace_back([&, i] { tally(s.insert_model(fake_model(a->id, 10 + i), quota)); });
+  }
+  EXPECT_EQ(stored, 3);
+  EXPECT_EQ(over, threads - 3);
+  EXPECT_EQ(duplicates, 0);
+  stored = 0;
+  // One creature from many accounts at once: stored once, the rest duplicates.
+  std::vector<row_id> owners;
+  for (int i = 0; i < threads; ++i) owners.push_back(s.create_account("u" + std::to_string(i), "t" + std::to_string(i))->id);
+  {
+    std::vector<std::jthread> uploaders;
+    for (int i = 0; i < threads; ++i)
+      uploaders.emplace_back([&, i] { tally(s.insert_model(fake_model(owners[static_cast<std::size_t>(i)], 99), std::nullopt)); });
+  }
+  EXPECT_EQ(stored, 1);
+  EXPECT_EQ(duplicates, threads - 1);
 }
 
 TEST_F(StoreTest, AResultIsWrittenOnceAndAMatchBecomesItsPairingsFact) {

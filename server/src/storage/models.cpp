@@ -56,15 +56,21 @@ std::variant<model_record, upload_refusal> insert(sql::transaction& t, const new
       return upload_refusal{over_quota{std::max(std::chrono::seconds(1), wait)}};
     }
   }
-  const auto id = t.run("INSERT INTO models(owner_id, name, xml, canonical_hash, masses, springs, "
-                        "muscles, rating, deviation, volatility, placement_remaining, parent_id, created) "
-                        "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, 0, 0, ?, ?) RETURNING id",
-                        {m.owner_id, m.name, m.xml, m.hash, std::int64_t{m.masses},
-                         std::int64_t{m.springs}, std::int64_t{m.muscles}, prior.rating,
-                         prior.uncertainty, nullable(m.parent_id), format_utc(now)})
-                      .front()
-                      .int64(0);
-  return *find(t, id);
+  // The same creature uploaded at the same moment on another connection
+  // (PostgreSQL) gets past the check above: the conflict makes it a duplicate
+  // here too, where a failed statement would have ended the transaction.
+  const auto inserted = t.run("INSERT INTO models(owner_id, name, xml, canonical_hash, masses, springs, "
+                              "muscles, rating, deviation, volatility, placement_remaining, parent_id, created) "
+                              "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, 0, 0, ?, ?) "
+                              "ON CONFLICT(canonical_hash) DO NOTHING RETURNING id",
+                              {m.owner_id, m.name, m.xml, m.hash, std::int64_t{m.masses},
+                               std::int64_t{m.springs}, std::int64_t{m.muscles}, prior.rating,
+                               prior.uncertainty, nullable(m.parent_id), format_utc(now)});
+  if (inserted.empty()) {
+    if (const auto dup = by_hash(t, m.hash)) return upload_refusal{duplicate_model{*dup}};
+    throw sql::error(sql::error_kind::unique_violation, "the model's hash conflicted with a row that is gone");
+  }
+  return *find(t, inserted.front().int64(0));
 }
 
 std::optional<model_record> find(sql::transaction& t, row_id id) {

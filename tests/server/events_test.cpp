@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "bouts/bout_runner.hpp"
 #include "bouts/model_cache.hpp"
 #include "bouts/worker_pool.hpp"
 #include "events/bus.hpp"
@@ -151,6 +152,41 @@ TEST_F(EventsTest, AStoredBoutReachesEachSubscriberOnceInOrderAfterItIsStored) {
   std::sort(directions.begin(), directions.end());
   EXPECT_EQ(directions, (std::vector<row_id>{a, b}));
   EXPECT_TRUE(s.model(a)->natural_direction.has_value());
+}
+
+TEST_F(EventsTest, ABoutItsMatchCancelsIsToldAsStoredToo) {
+  test_store s(db);
+  const auto owner = s.create_account("alice", "hash")->id;
+  const auto a = add_project_model(s, owner, "inchworm");
+  const auto broken = std::get<storage::model_record>(s.insert_model(fake_model(owner, 1), std::nullopt)).id;
+  // Its first leg fails (the XML does not load), which cancels the queued second.
+  const auto match = s.book_pairing(broken, a, false, std::string(bouts::engine_version));
+  ASSERT_TRUE(match);
+
+  events::bus bus;
+  std::mutex mutex;
+  std::vector<std::string> seen;
+  bus.subscribe<events::bout_stored>([&](const events::bout_stored& e) {
+    std::scoped_lock lock(mutex);
+    seen.push_back(std::to_string(*e.bout.leg) + " " + std::string(storage::to_string(e.bout.status)) + " " +
+                   e.bout.error.value_or(""));
+  });
+  soda::server::metrics stats(std::vector<std::string>{});
+  bouts::model_cache models(*s.db, bus);
+  {
+    bouts::worker_pool pool(*s.db, models, stats, bus, {1, false, 0}, nullptr, nullptr);
+    pool.start();
+    ASSERT_TRUE(wait_for(
+        [&] {
+          std::scoped_lock lock(mutex);
+          return seen.size() >= 2;
+        },
+        60));
+    pool.stop();
+  }
+  ASSERT_EQ(seen.size(), 2u);
+  EXPECT_EQ(seen[0].substr(0, 9), "1 failed ");
+  EXPECT_EQ(seen[1], "2 failed cancelled: the other bout of its match failed");
 }
 
 }  // namespace

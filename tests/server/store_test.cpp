@@ -166,8 +166,14 @@ TEST_F(StoreTest, RetiringVoidsPendingMatchesAndLeavesTheLadder) {
   ASSERT_TRUE(s.book_pairing(1, 2, false, "e"));
   EXPECT_EQ(s.queue_depth(), 2);
   const auto retired = s.retire_model(1);
-  ASSERT_TRUE(retired && retired->retired);
+  ASSERT_TRUE(retired && retired->model.retired);
   EXPECT_EQ(s.queue_depth(), 0);
+  // The two queued legs come back as stored, for their events.
+  ASSERT_EQ(retired->cancelled.size(), 2u);
+  for (const auto& b : retired->cancelled) {
+    EXPECT_EQ(b.status, bout_status::failed);
+    EXPECT_EQ(b.error, "cancelled: a model in this match was retired");
+  }
   EXPECT_FALSE(s.book_pairing(1, 2, false, "e"));  // a retired model plays no more
   const auto ladder = s.ladder();
   ASSERT_EQ(ladder.size(), 1u);

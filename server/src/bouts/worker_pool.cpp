@@ -163,6 +163,7 @@ void worker_pool::settle(storage::bout_record bout, std::optional<storage::store
                          std::string error, std::chrono::duration<double> wall) {
   bool done = false;
   bool match_completed = false;
+  std::vector<storage::bout_record> cancelled;
   try {
     if (stored) {
       const auto outcome = ladder::finish_bout(db_, bout.id, *stored, std::string(engine_version));
@@ -176,7 +177,9 @@ void worker_pool::settle(storage::bout_record bout, std::optional<storage::store
       }
     } else {
       spdlog::error("bout {} failed: {}", bout.id, error);
-      ladder::fail_bout(db_, bout.id, error, settings_.pairing_attempts);
+      if (auto failed = ladder::fail_bout(db_, bout.id, error, settings_.pairing_attempts)) {
+        cancelled = std::move(failed->cancelled);
+      }
       bout.status = storage::bout_status::failed;
       bout.error = error;
     }
@@ -188,6 +191,7 @@ void worker_pool::settle(storage::bout_record bout, std::optional<storage::store
   spdlog::debug("bout {} ({} {} v {}) {} in {:.1f} ms", bout.id, storage::to_string(bout.spec.kind),
                 bout.left_name, bout.right_name, storage::to_string(bout.status), wall.count() * 1e3);
   events_.publish(events::bout_stored{std::move(bout), match_completed});
+  for (auto& c : cancelled) events_.publish(events::bout_stored{std::move(c), false});
 }
 
 }  // namespace soda::server::bouts

@@ -196,9 +196,14 @@ void api::retire_model(const request& req, const route_match& m, responder respo
                                "only the owner of model " + std::to_string(model->id) +
                                    " (or the admin) may retire it"));
   }
-  const auto retired = ladder::retire_model(s_.db, model->id);
+  auto retired = ladder::retire_model(s_.db, model->id);
+  if (!retired) {
+    return respond(error_reply(req, status::not_found, "not_found",
+                               "there is no model " + m.params.at(0)));
+  }
   s_.events.publish(events::model_changed{model->id, events::model_change::retired});
-  respond(json_reply(req, status::ok, model_json(*retired, std::nullopt)));
+  for (auto& b : retired->cancelled) s_.events.publish(events::bout_stored{std::move(b), false});
+  respond(json_reply(req, status::ok, model_json(retired->model, std::nullopt)));
 }
 
 void api::get_ladder(const request& req, const route_match& m, responder respond) const {

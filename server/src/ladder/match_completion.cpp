@@ -16,6 +16,14 @@ using storage::sql::transaction;
 namespace bouts = storage::bouts;
 namespace pairings = storage::pairings;
 
+std::vector<storage::bout_record> records_of(transaction& t, const std::vector<row_id>& ids) {
+  std::vector<storage::bout_record> out;
+  for (const row_id id : ids) {
+    if (auto b = bouts::find(t, id)) out.push_back(std::move(*b));
+  }
+  return out;
+}
+
 // Both legs are done: the match's outcome becomes its pairing's fact. Leg 1
 // has a on the left, leg 2 on the right, so a's points are its margin in
 // leg 1 plus its margin in leg 2.
@@ -51,28 +59,34 @@ std::optional<finish_outcome> finish_bout(transaction& t, row_id id, const stora
   return out;
 }
 
-bool fail_bout(transaction& t, row_id id, const std::string& error, int max_attempts, const std::string& now) {
+std::optional<fail_outcome> fail_bout(transaction& t, row_id id, const std::string& error, int max_attempts,
+                                      const std::string& now) {
   const auto ended = bouts::fail(t, id, error, now);
-  if (!ended) return false;
+  if (!ended) return std::nullopt;
+  fail_outcome out;
   if (ended->match_id) {
     pairings::lock_match(t, *ended->match_id);
     // A match with a failed leg cannot be rated: void it and drop its other leg.
     pairings::void_match(t, *ended->match_id, now);
-    bouts::fail_queued_of_match(t, *ended->match_id, "cancelled: the other bout of its match failed", now);
+    out.cancelled = records_of(
+        t, bouts::fail_queued_of_match(t, *ended->match_id, "cancelled: the other bout of its match failed", now));
     // Its pairing may be tried again, up to the retry limit.
     pairings::release_after_failure(t, *ended->match_id, max_attempts);
   }
-  return true;
+  return out;
 }
 
-std::optional<storage::model_record> retire_model(transaction& t, row_id id, const std::string& now) {
+std::optional<retirement> retire_model(transaction& t, row_id id, const std::string& now) {
   storage::models::set_retired(t, id, now);
-  bouts::fail_queued_of_model_matches(t, id, "cancelled: a model in this match was retired", now);
+  auto cancelled = records_of(
+      t, bouts::fail_queued_of_model_matches(t, id, "cancelled: a model in this match was retired", now));
   // Its booked pairings were never played: open again (a retired model is
   // off the ladder, so nothing books them).
   pairings::reopen_booked_of(t, id);
   pairings::void_matches_of(t, id, now);
-  return storage::models::find(t, id);
+  auto model = storage::models::find(t, id);
+  if (!model) return std::nullopt;
+  return retirement{std::move(*model), std::move(cancelled)};
 }
 
 int void_stale_bookings(transaction& t, const std::string& engine_version, const std::string& now) {
@@ -126,14 +140,14 @@ std::optional<finish_outcome> finish_bout(storage::database& db, row_id id, cons
   });
 }
 
-bool fail_bout(storage::database& db, row_id id, const std::string& error, int max_attempts) {
+std::optional<fail_outcome> fail_bout(storage::database& db, row_id id, const std::string& error, int max_attempts) {
   return db.write([&](transaction& t) {
     lock_seasons_of(t, id);
     return fail_bout(t, id, error, max_attempts, utc_now_text());
   });
 }
 
-std::optional<storage::model_record> retire_model(storage::database& db, row_id id) {
+std::optional<retirement> retire_model(storage::database& db, row_id id) {
   return db.write([&](transaction& t) { return retire_model(t, id, utc_now_text()); });
 }
 

@@ -32,10 +32,19 @@ struct finish_outcome {
 std::optional<finish_outcome> finish_bout(storage::sql::transaction& t, storage::row_id id,
                                           const storage::stored_result& r,
                                           const std::string& engine_version, const std::string& now);
-bool fail_bout(storage::sql::transaction& t, storage::row_id id, const std::string& error,
-               int max_attempts, const std::string& now);
-std::optional<storage::model_record> retire_model(storage::sql::transaction& t, storage::row_id id,
-                                                  const std::string& now);
+// Bouts that were queued and are now failed because of it, as stored: whoever
+// publishes the first bout's end publishes theirs too (their viewers wait).
+struct fail_outcome {
+  std::vector<storage::bout_record> cancelled;  // the match's other leg, if queued
+};
+struct retirement {
+  storage::model_record model;
+  std::vector<storage::bout_record> cancelled;  // the queued bouts of its pending matches
+};
+
+std::optional<fail_outcome> fail_bout(storage::sql::transaction& t, storage::row_id id, const std::string& error,
+                                      int max_attempts, const std::string& now);
+std::optional<retirement> retire_model(storage::sql::transaction& t, storage::row_id id, const std::string& now);
 int void_stale_bookings(storage::sql::transaction& t, const std::string& engine_version,
                         const std::string& now);
 // Books the match of pairing (first, second) on `engine_version`, its two
@@ -49,10 +58,11 @@ std::optional<storage::row_id> book_pairing(storage::sql::transaction& t, const 
 // changes, and nothing is returned, when the bout is not running.
 std::optional<finish_outcome> finish_bout(storage::database& db, storage::row_id id,
                                           const storage::stored_result& r, const std::string& engine_version);
-bool fail_bout(storage::database& db, storage::row_id id, const std::string& error, int max_attempts);
+std::optional<fail_outcome> fail_bout(storage::database& db, storage::row_id id, const std::string& error,
+                                      int max_attempts);
 // Sets `retired` (once) and voids the model's pending matches, failing their
 // queued bouts. Returns the model as it is now.
-std::optional<storage::model_record> retire_model(storage::database& db, storage::row_id id);
+std::optional<retirement> retire_model(storage::database& db, storage::row_id id);
 // Booked pairings of another engine version: their matches are voided and
 // the pairings reopened, so facts carry the version that played them.
 int void_stale_bookings(storage::database& db, const std::string& engine_version);

@@ -1,5 +1,7 @@
 #include "storage/bouts.hpp"
 
+#include <algorithm>
+
 #include "storage/accounts.hpp"
 #include "storage/values.hpp"
 
@@ -67,6 +69,15 @@ std::vector<bout_record> read_bouts(const sql::result& r) {
 std::optional<ended> first_match(const sql::result& r) {
   if (r.empty()) return std::nullopt;
   return ended{r.front().opt_int64(0)};
+}
+
+// The first column of every row, ascending (RETURNING has no order).
+std::vector<row_id> ids_of(const sql::result& r) {
+  std::vector<row_id> ids;
+  ids.reserve(r.rows.size());
+  for (const auto& row : r.rows) ids.push_back(row.int64(0));
+  std::sort(ids.begin(), ids.end());
+  return ids;
 }
 
 }  // namespace
@@ -190,21 +201,20 @@ std::vector<std::pair<int, int>> done_legs(sql::transaction& t, row_id match_id)
   return out;
 }
 
-int fail_queued_of_match(sql::transaction& t, row_id match_id, const std::string& error,
-                         const std::string& now) {
-  return static_cast<int>(t.run("UPDATE bouts SET status = 'failed', error = ?, finished = ? "
-                                "WHERE match_id = ? AND status = 'queued'",
-                                {error, now, match_id})
-                              .changes);
+std::vector<row_id> fail_queued_of_match(sql::transaction& t, row_id match_id, const std::string& error,
+                                         const std::string& now) {
+  return ids_of(t.run("UPDATE bouts SET status = 'failed', error = ?, finished = ? "
+                      "WHERE match_id = ? AND status = 'queued' RETURNING id",
+                      {error, now, match_id}));
 }
 
-int fail_queued_of_model_matches(sql::transaction& t, row_id model_id, const std::string& error,
-                                 const std::string& now) {
-  return static_cast<int>(
+std::vector<row_id> fail_queued_of_model_matches(sql::transaction& t, row_id model_id, const std::string& error,
+                                                 const std::string& now) {
+  return ids_of(
       t.run("UPDATE bouts SET status = 'failed', error = ?, finished = ? WHERE status = 'queued' AND "
-            "match_id IN (SELECT id FROM matches WHERE status = 'pending' AND (a_id = ? OR b_id = ?))",
-            {error, now, model_id, model_id})
-          .changes);
+            "match_id IN (SELECT id FROM matches WHERE status = 'pending' AND (a_id = ? OR b_id = ?)) "
+            "RETURNING id",
+            {error, now, model_id, model_id}));
 }
 
 int fail_active_of_stale_bookings(sql::transaction& t, const std::string& engine_version,
@@ -218,14 +228,7 @@ int fail_active_of_stale_bookings(sql::transaction& t, const std::string& engine
 }
 
 std::vector<row_id> running_with_attempts(sql::transaction& t, int attempts) {
-  std::vector<row_id> ids;
-  for (const auto& row :
-       t.run("SELECT id FROM bouts WHERE status = 'running' AND attempts >= ? ORDER BY id",
-             {std::int64_t{attempts}})
-           .rows) {
-    ids.push_back(row.int64(0));
-  }
-  return ids;
+  return ids_of(t.run("SELECT id FROM bouts WHERE status = 'running' AND attempts >= ?", {std::int64_t{attempts}}));
 }
 
 int requeue_running(sql::transaction& t) {

@@ -74,10 +74,11 @@ std::vector<std::pair<int, int>> done_legs(sql::transaction& t, row_id match_id)
 // Queued bouts failed with `error`: of one match; of the pending matches of a
 // model; of the matches of booked pairings on another engine version (these
 // also running ones).
-int fail_queued_of_match(sql::transaction& t, row_id match_id, const std::string& error,
-                         const std::string& now);
-int fail_queued_of_model_matches(sql::transaction& t, row_id model_id, const std::string& error,
-                                 const std::string& now);
+// The first two return the bouts they failed, for their events.
+std::vector<row_id> fail_queued_of_match(sql::transaction& t, row_id match_id, const std::string& error,
+                                         const std::string& now);
+std::vector<row_id> fail_queued_of_model_matches(sql::transaction& t, row_id model_id,
+                                                 const std::string& error, const std::string& now);
 int fail_active_of_stale_bookings(sql::transaction& t, const std::string& engine_version,
                                   const std::string& error, const std::string& now);
 

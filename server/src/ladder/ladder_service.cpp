@@ -28,7 +28,18 @@ void ladder_service::start() {
     std::scoped_lock lock(mutex_);
     start_locked();
   }
+  announce_refit();
+}
+
+void ladder_service::announce_refit() {
+  std::uint64_t fits;
+  {
+    std::scoped_lock lock(mutex_);
+    fits = fits_;
+  }
   events_.publish(events::ladder_changed{events::ladder_change::refit});
+  std::scoped_lock lock(mutex_);
+  announced_ = std::max(announced_, fits);
 }
 
 void ladder_service::start_locked() {
@@ -52,6 +63,7 @@ void ladder_service::start_locked() {
 
 void ladder_service::reload(std::optional<row_id> new_match) {
   const auto started = std::chrono::steady_clock::now();
+  ++fits_;
   // Before the load, so that a change committed after it is seen next time.
   models_changed_.store(false);
   // One read transaction: the models, facts and pairings agree.
@@ -231,7 +243,7 @@ void ladder_service::fill_history() {
 int ladder_service::book(int pending_target) {
   bool refitted = false;
   const int booked = book_locked(pending_target, refitted);
-  if (refitted) events_.publish(events::ladder_changed{events::ladder_change::refit});
+  if (refitted) announce_refit();
   if (booked > 0) events_.publish(events::ladder_changed{events::ladder_change::booked});
   return booked;
 }
@@ -274,7 +286,7 @@ void ladder_service::match_settled(row_id match_id) {
     std::scoped_lock lock(mutex_);
     reload(match_id);
   }
-  events_.publish(events::ladder_changed{events::ladder_change::refit});
+  announce_refit();
 }
 
 void ladder_service::models_changed() { models_changed_.store(true); }
@@ -283,7 +295,7 @@ bool ladder_service::stale_locked() const { return dirty_ || models_changed_.loa
 
 bool ladder_service::idle() {
   std::scoped_lock lock(mutex_);
-  return !stale_locked() && pending_ == 0 && nothing_wanted_;
+  return !stale_locked() && pending_ == 0 && nothing_wanted_ && announced_ >= fits_;
 }
 
 fit_stats ladder_service::last_fit() {
@@ -293,7 +305,7 @@ fit_stats ladder_service::last_fit() {
 
 nlohmann::json ladder_service::progress_locked() const {
   const auto n = static_cast<long long>(state_.models.size());
-  const bool idle = !stale_locked() && pending_ == 0 && nothing_wanted_;
+  const bool idle = !stale_locked() && pending_ == 0 && nothing_wanted_ && announced_ >= fits_;
   return {{"state", idle ? "idle" : "busy"},
           {"active_models", n},
           {"pairings_possible", n * (n - 1) / 2},

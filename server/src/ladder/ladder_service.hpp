@@ -105,6 +105,11 @@ class ladder_service {
   int pending_ = 0, played_ = 0, failed_ = 0, stale_ = 0;
   long long wanted_ = 0;
   fit_stats stats_;
+  // Fits made (reload) and fits announced (ladder_changed published). The
+  // ladder is idle only once its last fit is announced, so no reader sees
+  // "idle" beside a ladder page from before that fit.
+  std::uint64_t fits_ = 0, announced_ = 0;
+  void announce_refit();
 };
 
 }  // namespace soda::server::ladder

@@ -47,12 +47,29 @@ bool testing_postgres() {
 
 namespace {
 
-// Without a PostgreSQL server to run on, the PostgreSQL pass skips every test.
+// The schemas of this process's tests, by the path each stands for.
+struct schema_registry {
+  std::mutex mutex;
+  std::map<std::string, std::unique_ptr<postgres_schema>> schemas;
+};
+schema_registry& registry() {
+  static schema_registry r;
+  return r;
+}
+
+// Without a PostgreSQL server to run on, the PostgreSQL pass skips every
+// test. The schemas are dropped when the tests end, while libpq can still
+// run: not at exit, when the libraries' own static state may be gone.
 class backend_environment : public ::testing::Environment {
  public:
   void SetUp() override {
     if (testing_postgres() && !postgres_server_url())
       GTEST_SKIP() << "SODASUMO_TEST_BACKEND=postgresql needs SODASUMO_TEST_POSTGRES (scripts/postgres.sh)";
+  }
+  void TearDown() override {
+    auto& r = registry();
+    std::scoped_lock lock(r.mutex);
+    r.schemas.clear();
   }
 };
 [[maybe_unused]] const auto* const backend_env =
@@ -62,11 +79,10 @@ class backend_environment : public ::testing::Environment {
 
 std::string test_database(const std::filesystem::path& sqlite_path) {
   if (!testing_postgres()) return sqlite_path.string();
-  // Schemas live until the process ends; ctest runs one test per process.
-  static std::mutex mutex;
-  static std::map<std::string, std::unique_ptr<postgres_schema>> schemas;
-  std::scoped_lock lock(mutex);
-  auto& schema = schemas[sqlite_path.string()];
+  // Schemas live until the tests end; ctest runs one test per process.
+  auto& r = registry();
+  std::scoped_lock lock(r.mutex);
+  auto& schema = r.schemas[sqlite_path.string()];
   if (!schema) schema = std::make_unique<postgres_schema>(postgres_server_url());
   return schema->url();
 }

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <functional>
 #include <mutex>
 #include <stdexcept>
 #include <string>
@@ -28,6 +29,18 @@ namespace events = soda::server::events;
 using storage::row_id;
 
 struct EventsTest : store_fixture {};
+
+// Plays the store's queue on one worker (it claims by priority then id, so
+// the order is the queue's) until `done` holds; whether it did within 120 s.
+bool play_until(test_store& s, events::bus& bus, const std::function<bool()>& done) {
+  soda::server::metrics stats(std::vector<std::string>{});
+  bouts::model_cache models(*s.db, bus);
+  bouts::worker_pool pool(*s.db, models, stats, bus, {1, false, 0}, nullptr, nullptr);
+  pool.start();
+  const bool held = wait_for(done, 120);
+  pool.stop();
+  return held;
+}
 
 row_id add_project_model(test_store& s, row_id owner, const std::string& name) {
   const auto xml = read_text(project_model_path(name));
@@ -127,20 +140,10 @@ TEST_F(EventsTest, AStoredBoutReachesEachSubscriberOnceInOrderAfterItIsStored) {
     if (e.change == events::model_change::natural_direction) directions.push_back(e.model_id);
   });
 
-  soda::server::metrics stats(std::vector<std::string>{});
-  bouts::model_cache models(*s.db, bus);
-  {
-    // One worker claims by priority then id, so the order is the queue's.
-    bouts::worker_pool pool(*s.db, models, stats, bus, {1, false, 0}, nullptr, nullptr);
-    pool.start();
-    ASSERT_TRUE(wait_for(
-        [&] {
-          std::scoped_lock lock(mutex);
-          return seen.size() >= 2 * queued.size();
-        },
-        120));
-    pool.stop();
-  }
+  ASSERT_TRUE(play_until(s, bus, [&] {
+    std::scoped_lock lock(mutex);
+    return seen.size() >= 2 * queued.size();
+  }));
   std::vector<std::string> expected;
   for (const auto id : queued) {
     const auto status = id == queued[2] ? "failed" : "done";
@@ -171,19 +174,10 @@ TEST_F(EventsTest, ABoutItsMatchCancelsIsToldAsStoredToo) {
     seen.push_back(std::to_string(*e.bout.leg) + " " + std::string(storage::to_string(e.bout.status)) + " " +
                    e.bout.error.value_or(""));
   });
-  soda::server::metrics stats(std::vector<std::string>{});
-  bouts::model_cache models(*s.db, bus);
-  {
-    bouts::worker_pool pool(*s.db, models, stats, bus, {1, false, 0}, nullptr, nullptr);
-    pool.start();
-    ASSERT_TRUE(wait_for(
-        [&] {
-          std::scoped_lock lock(mutex);
-          return seen.size() >= 2;
-        },
-        60));
-    pool.stop();
-  }
+  ASSERT_TRUE(play_until(s, bus, [&] {
+    std::scoped_lock lock(mutex);
+    return seen.size() >= 2;
+  }));
   ASSERT_EQ(seen.size(), 2u);
   EXPECT_EQ(seen[0].substr(0, 9), "1 failed ");
   EXPECT_EQ(seen[1], "2 failed cancelled: the other bout of its match failed");

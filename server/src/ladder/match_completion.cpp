@@ -119,30 +119,20 @@ std::optional<row_id> book_pairing(transaction& t, const ladder_settings& s, row
   return match_id;
 }
 
-namespace {
-
-// A league bout's end and its season's next step (leagues::advance_leagues)
-// are ordered the same way on every node: the step after sees the result, and
-// its clock reading (the next round's `created`) comes after the `finished`.
-// Taken before the clock is read.
-void lock_seasons_of(transaction& t, row_id bout_id) {
-  const auto b = bouts::find(t, bout_id);
-  if (b && b->spec.kind == storage::bout_kind::league) storage::leagues::lock_seasons(t);
-}
-
-}  // namespace
-
 std::optional<finish_outcome> finish_bout(storage::database& db, row_id id, const storage::stored_result& r,
                                           const std::string& engine_version) {
   return db.write([&](transaction& t) {
-    lock_seasons_of(t, id);
+    // A league bout's end and its season's next step (leagues::advance_leagues)
+    // are ordered alike on every node: the step after sees the result, and its
+    // clock reading (the next round's `created`) comes after this `finished`.
+    storage::leagues::lock_seasons_for_bout(t, id);
     return finish_bout(t, id, r, engine_version, utc_now_text());
   });
 }
 
 std::optional<fail_outcome> fail_bout(storage::database& db, row_id id, const std::string& error, int max_attempts) {
   return db.write([&](transaction& t) {
-    lock_seasons_of(t, id);
+    storage::leagues::lock_seasons_for_bout(t, id);  // as in finish_bout
     return fail_bout(t, id, error, max_attempts, utc_now_text());
   });
 }

@@ -148,13 +148,14 @@ std::optional<bout_record> claim_next(sql::transaction& t, bool live_ok, const s
       "(SELECT id FROM bouts WHERE status = 'queued' ";
   static constexpr char tail[] = "ORDER BY priority, id LIMIT 1) RETURNING id";
   static constexpr char pg_tail[] = "ORDER BY priority, id LIMIT 1 FOR UPDATE SKIP LOCKED) RETURNING id";
-  const bool pg = t.dialect() == sql::dialect::postgresql;
   static constexpr auto any = join(pick, tail);
   static constexpr auto not_live = join(pick, "AND live = 0 ", tail);
   static constexpr auto pg_any = join(pick, pg_tail);
   static constexpr auto pg_not_live = join(pick, "AND live = 0 ", pg_tail);
-  const auto picked = live_ok ? t.run(pg ? std::string_view(pg_any) : std::string_view(any), {now})
-                              : t.run(pg ? std::string_view(pg_not_live) : std::string_view(not_live), {now});
+  const bool pg = t.dialect() == sql::dialect::postgresql;
+  const std::string_view statement = pg ? (live_ok ? std::string_view(pg_any) : pg_not_live)
+                                        : (live_ok ? std::string_view(any) : not_live);
+  const auto picked = t.run(statement, {now});
   if (picked.empty()) return std::nullopt;
   return find(t, picked.front().int64(0));
 }

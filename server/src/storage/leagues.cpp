@@ -87,6 +87,13 @@ void lock_seasons(sql::transaction& t) {
     t.run("SELECT pg_advisory_xact_lock(?)", {postgres::season_lock_key});
 }
 
+void lock_seasons_for_bout(sql::transaction& t, row_id bout_id) {
+  if (t.dialect() == sql::dialect::postgresql) {
+    t.run("SELECT pg_advisory_xact_lock(?) FROM bouts WHERE id = ? AND kind = 'league'",
+          {postgres::season_lock_key, bout_id});
+  }
+}
+
 std::optional<league_record> create(sql::transaction& t, const new_league& l, int max_active) {
   if (t.run("SELECT count(*) FROM leagues WHERE owner_id = ? AND status IN ('open', 'running')", {l.owner_id})
           .front()

@@ -31,6 +31,8 @@ std::string round_due(const std::string& start_at, int round_interval, int round
 // every later one, until it ends: on PostgreSQL a transaction advisory lock,
 // on SQLite nothing (its write transactions run one at a time already).
 void lock_seasons(sql::transaction& t);
+// The same, when `bout_id` is a league bout.
+void lock_seasons_for_bout(sql::transaction& t, row_id bout_id);
 
 std::optional<league_record> create(sql::transaction& t, const new_league& l, int max_active);
 std::optional<league_record> find(sql::transaction& t, row_id id);

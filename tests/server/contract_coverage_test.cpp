@@ -139,6 +139,7 @@ TEST_F(ContractCoverage, WritesAnswerBusyWhileAnotherProcessHoldsTheDatabase) {
   // Another writer (a backup, an operator's sqlite3 shell) holds the lock
   // past the server's busy timeout (300 ms here, start()).
   SQLite::Database other((dir.path() / "coverage.db").string(), SQLite::OPEN_READWRITE);
+  other.setBusyTimeout(10000);  // the server may be mid-write (a refit, a booking) as it starts
   other.exec("BEGIN IMMEDIATE");
   const auto challenge = nlohmann::json{{"left", a}, {"right", b}, {"seconds", 1}}.dump();
   const auto entry = nlohmann::json{{"model_id", a}}.dump();

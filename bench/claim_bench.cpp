@@ -28,7 +28,7 @@
 #include <vector>
 
 #include "storage/database.hpp"
-#include "storage/postgres/bout_leases.hpp"
+#include "storage/bouts.hpp"
 #include "storage/postgres/migrations.hpp"
 #include "storage/sql/postgres_connection.hpp"
 
@@ -37,8 +37,8 @@ namespace {
 using namespace soda::server::storage;
 namespace fs = std::filesystem;
 
-// SQLiteCpp behind the seam, just enough for the lease statements; the
-// storage module's own SQLite connection replaces it once merged.
+// SQLiteCpp behind the seam, just enough for the queue's statements, so the
+// bench holds the SQLite connection as directly as it holds PostgreSQL's.
 class sqlite_bench_connection final : public sql::connection {
  public:
   explicit sqlite_bench_connection(SQLite::Database& db) : db_(db) {}
@@ -109,23 +109,27 @@ std::string utc_text(std::chrono::system_clock::time_point t) {
 // bouts it completed. `lock` is the SQLite connection's mutex (none for PostgreSQL).
 long work(sql::connection& c, const std::string& holder, std::chrono::steady_clock::time_point end,
           std::mutex* lock) {
-  const postgres::bout_result result{"bench", 3, "left", 501, "0123456789abcdef"};
+  stored_result result;
+  result.score = 3;
+  result.winner = soda::winner::left;
+  result.frames = 501;
+  result.trajectory_hash = "0123456789abcdef";
   long completed = 0;
   while (std::chrono::steady_clock::now() < end) {
     const auto now = std::chrono::system_clock::now();
     const std::string now_text = utc_text(now), deadline = utc_text(now + std::chrono::seconds(30));
-    std::optional<postgres::claimed_bout> bout;
+    std::optional<bout_record> bout;
     {
       std::unique_lock guard = lock ? std::unique_lock(*lock) : std::unique_lock<std::mutex>();
       sql::transaction txn(c, sql::transaction_mode::write);
-      bout = postgres::claim_bout(txn, holder, now_text, deadline);
+      bout = bouts::claim_next(txn, true, {holder, deadline}, now_text);
       txn.commit();
     }
     if (!bout) break;  // the queue ran dry: the run is too long for its queue
     {
       std::unique_lock guard = lock ? std::unique_lock(*lock) : std::unique_lock<std::mutex>();
       sql::transaction txn(c, sql::transaction_mode::write);
-      if (!postgres::complete_bout(txn, bout->id, holder, now_text, result)) {
+      if (!bouts::finish(txn, bout->id, holder, result, "bench", now_text)) {
         std::fprintf(stderr, "claim_bench: bout %lld was not %s's\n", static_cast<long long>(bout->id),
                      holder.c_str());
         std::exit(1);

@@ -50,6 +50,7 @@ add_library(sodasumo_server_lib STATIC
   src/storage/kinds.cpp
   src/storage/accounts.cpp
   src/storage/models.cpp
+  src/storage/node_lock.cpp
   src/storage/bouts.cpp
   src/storage/pairings.cpp
   src/storage/leagues.cpp
@@ -63,9 +64,11 @@ add_library(sodasumo_server_lib STATIC
   src/leagues/league_scheduler.cpp
   src/leagues/season_machine.cpp
   src/events/events.cpp
+  src/events/postgres_relay.cpp
   src/events/bus.cpp
   src/bouts/model_cache.cpp
   src/bouts/bout_runner.cpp
+  src/bouts/lease_keeper.cpp
   src/bouts/worker_pool.cpp
   src/bouts/replay_cache.cpp
   src/bouts/replay_queue.cpp
@@ -129,7 +132,6 @@ configure_file(src/storage/postgres/migrations.cpp.in
 target_sources(sodasumo_server_lib PRIVATE
   "${CMAKE_CURRENT_BINARY_DIR}/postgres_migrations.cpp"
   src/storage/postgres/migrations.cpp
-  src/storage/postgres/bout_leases.cpp
   src/storage/sql/postgres_placeholders.cpp
   src/storage/sql/postgres_connection.cpp
   src/storage/sql/postgres_pool.cpp

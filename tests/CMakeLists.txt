@@ -61,6 +61,9 @@ if(SODA_BUILD_SERVER)
     server/sql_connection_test.cpp
     server/season_machine_test.cpp
     server/store_test.cpp
+    server/lease_test.cpp
+    server/fleet_test.cpp
+    server/relay_test.cpp
     server/ladder_store_test.cpp
     server/ladder_api_test.cpp
     server/api_test.cpp

@@ -19,6 +19,7 @@
 #include "storage/accounts.hpp"
 #include "storage/bouts.hpp"
 #include "storage/models.hpp"
+#include "storage/postgres/migrations.hpp"
 #include "tokens.hpp"
 #include "utc_time.hpp"
 
@@ -100,16 +101,32 @@ app::app(config c)
       sandbox_(models_, preview_queue_, evaluate_queue_),
       ioc_(config_.resolved_io_threads()),
       live_(ioc_, *db_, replays_, metrics_, {config_.max_live_bouts, config_.max_viewers}),
-      pool_(*db_, models_, metrics_, events_,
+      leases_(*db_, events_,
+              {bouts::unique_holder(config_.node_name), config_.lease, db_->shared(), config_.max_bout_attempts,
+               config_.ladder_settings.max_attempts},
+              [this] { return pool_.holding() > 0; }),
+      matchmaker_lock_(*db_, storage::postgres::matchmaker_lock_key, "matchmaker"),
+      scheduler_lock_(*db_, storage::postgres::league_scheduler_lock_key, "league scheduler"),
+      pool_(*db_, models_, metrics_, events_, leases_,
             {config_.resolved_workers(), true, 0, config_.ladder_settings.max_attempts}, &live_,
-            [this](int pending) { return ladder_service_.book(pending); }),
-      leagues_(*db_, events_),
+            [this](int pending) {
+              bool taken = false;
+              if (!matchmaker_lock_.held(&taken)) return 0;
+              // Another node booked meanwhile: what this one knows is stale.
+              if (taken) ladder_service_.models_changed();
+              return ladder_service_.book(pending);
+            }),
+      leagues_(*db_, events_, [this] { return scheduler_lock_.held(); }),
       imports_(config_.imports),
       api_({config_, *db_, ladder_, pool_, replays_, metrics_, live_, ladder_service_, imports_,
             sandbox_, events_}),
       edge_(edge_settings_for(config_, files_)),
       signals_(ioc_),
       stop_timer_(ioc_) {
+  // Other nodes hear of this node's writes, and this node of theirs.
+  if (db_->shared()) {
+    relay_ = std::make_unique<events::postgres_relay>(*db_, events_, config_.database, leases_.settings().holder);
+  }
   wire_events();
   db_->set_synchronous_full(config_.synchronous_full);
   db_->set_busy_timeout(config_.busy_timeout);
@@ -120,14 +137,8 @@ app::app(config c)
   spdlog::info("open files: soft limit {} (was {}), hard limit {}; at most {} connections, {} per address",
                files_.now, files_.before, files_.hard < 0 ? std::string("unlimited") : std::to_string(files_.hard),
                connection_cap(files_, config_.max_connections), config_.max_connections_per_address);
-  for (const auto id :
-       ladder::fail_crashed_bouts(*db_, config_.max_bout_attempts, config_.ladder_settings.max_attempts)) {
-    spdlog::error("bout {} crashed the server {} times: failed, not requeued", id,
-                  config_.max_bout_attempts);
-  }
-  if (const int n = db_->write(storage::bouts::requeue_running); n > 0) {
-    spdlog::info("{} bouts left running by the last process are back in the queue", n);
-  }
+  spdlog::info("bout leases: holder {}, {} s", leases_.settings().holder, config_.lease.count());
+  leases_.recover_at_start();
   if (!config_.seed_models.empty()) seed(config_.seed_models);
   ladder_service_.start();
   http::session_limits limits{config_.max_body_bytes, config_.max_header_bytes,
@@ -182,6 +193,8 @@ app::~app() {
   preview_queue_.stop();
   evaluate_queue_.stop();
   pool_.stop();
+  leases_.stop();
+  if (relay_) relay_->stop();
 }
 
 void app::seed(const std::string& folder) {
@@ -234,15 +247,20 @@ int app::run(bool handle_signals) {
     });
   }
   use_vector_kernels(config_.vector_kernels);  // before any bout starts
-  pool_.start();
+  // An api node plays no queued bouts and schedules nothing: its pool and
+  // scheduler stay stopped (replays, previews and evaluations still run).
+  const bool plays = config_.role != node_role::api;
+  if (relay_) relay_->start();
+  if (plays) pool_.start();
+  leases_.start();
   replay_queue_.start();
   preview_queue_.start();
   evaluate_queue_.start();
-  leagues_.start();
+  if (plays) leagues_.start();
   listener_->run();
-  spdlog::info("sodasumo-server listening on {}:{} ({} workers, {} IO threads, {} ladder, {} kernels)",
-               listener_->local_endpoint().address().to_string(), port_,
-               config_.resolved_workers(), config_.resolved_io_threads(),
+  spdlog::info("sodasumo-server listening on {}:{} (role {}, {} workers, {} IO threads, {} ladder, {} kernels)",
+               listener_->local_endpoint().address().to_string(), port_, to_string(config_.role),
+               plays ? config_.resolved_workers() : 0, config_.resolved_io_threads(),
                to_string(config_.ladder_settings.ruleset), vector_kernels_in_use());
   // An exception out of a callback outside any request (a timer, a posted
   // job) would end the thread that ran it, and with it the process: log it,
@@ -293,6 +311,10 @@ void app::stop() {
       preview_queue_.stop();
       evaluate_queue_.stop();
       pool_.stop();
+      leases_.stop();
+      matchmaker_lock_.release();
+      scheduler_lock_.release();
+      if (relay_) relay_->stop();  // after the last bout_stored is queued
       // The answers the stop gave (503 to queued replays) are posted to
       // their sessions; on a busy machine they may need longer than the
       // moment below to be taken up. Bounded: a stop takes at most 2 s more.

@@ -9,7 +9,8 @@
 //
 // Shutdown: stop accepting, stop the league scheduler (so no league bouts are
 // queued for stopping workers), let each worker finish the bout in its hands
-// (or a later start puts it back in the queue), then stop the IO threads. Exit 0.
+// (or its lease's end puts it back in the queue), hand back the leases still
+// held, then stop the IO threads. Exit 0.
 // Queued replays, previews and evaluations are not waited for: they are
 // answered 503 `stopping`, and one being computed is cancelled at its next frame.
 #pragma once
@@ -22,6 +23,7 @@
 #include <boost/asio/signal_set.hpp>
 #include <boost/asio/steady_timer.hpp>
 
+#include "bouts/lease_keeper.hpp"
 #include "bouts/model_cache.hpp"
 #include "bouts/replay_cache.hpp"
 #include "bouts/replay_queue.hpp"
@@ -30,6 +32,7 @@
 #include "bouts/worker_pool.hpp"
 #include "config.hpp"
 #include "events/bus.hpp"
+#include "events/postgres_relay.hpp"
 #include "fd_limit.hpp"
 #include "http/api.hpp"
 #include "http/edge_limits.hpp"
@@ -41,6 +44,7 @@
 #include "live/live_service.hpp"
 #include "metrics.hpp"
 #include "storage/database.hpp"
+#include "storage/node_lock.hpp"
 
 namespace soda::server {
 
@@ -82,12 +86,16 @@ class app {
   bouts::sandbox sandbox_;
   boost::asio::io_context ioc_;
   live::live_service live_;  // before the pool, which hands it live bouts
+  bouts::lease_keeper leases_;  // before the pool, whose claims it renews
+  storage::node_lock matchmaker_lock_;  // on a fleet, one node books ladder matches
+  storage::node_lock scheduler_lock_;   // and one runs the league scheduler
   bouts::worker_pool pool_;
   leagues::league_scheduler leagues_;
   import::import_service imports_;
   http::api api_;
   http::edge_limits edge_;
   std::shared_ptr<http::listener> listener_;
+  std::unique_ptr<events::postgres_relay> relay_;  // on a shared database only
   boost::asio::signal_set signals_;
   boost::asio::steady_timer stop_timer_;
   unsigned short port_ = 0;

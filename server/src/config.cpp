@@ -35,6 +35,15 @@ int cores() { return std::max(1, static_cast<int>(std::thread::hardware_concurre
 
 }  // namespace
 
+std::string_view to_string(node_role r) {
+  switch (r) {
+    case node_role::all: return "all";
+    case node_role::api: return "api";
+    case node_role::worker: return "worker";
+  }
+  return "all";
+}
+
 int config::resolved_workers() const { return workers > 0 ? workers : std::max(1, cores() - 1); }
 int config::resolved_io_threads() const { return io_threads > 0 ? io_threads : std::min(cores(), 2); }
 
@@ -58,6 +67,27 @@ std::optional<config> parse_config(int argc, const char* const* argv, int& exit_
                  "PostgreSQL sessions this process opens (SQLite always uses one)")
       ->envname("SODASUMO_DB_CONNECTIONS")
       ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  std::string role(to_string(c.role));
+  app.add_option("--role", role,
+                 "all, api (serves the API; plays no queued bouts) or worker (plays bouts, runs the "
+                 "matchmaker and league scheduler; serves only /healthz and /metrics)")
+      ->envname("SODASUMO_ROLE")
+      ->check(CLI::IsMember({"all", "api", "worker"}))
+      ->capture_default_str();
+  app.add_option("--node-name", c.node_name,
+                 "This process's name in bout leases (default: the host's name; a process id and "
+                 "a random suffix are added)")
+      ->envname("SODASUMO_NODE_NAME")
+      ->check([](const std::string& name) -> std::string {
+        const bool printable = std::all_of(name.begin(), name.end(), [](char ch) { return ch > ' ' && ch < 127; });
+        return name.size() <= 64 && printable ? "" : "a node name is 1 to 64 printable ASCII characters, no spaces";
+      });
+  int lease_seconds = static_cast<int>(c.lease.count());
+  app.add_option("--lease-seconds", lease_seconds,
+                 "How long a bout stays a stopped or unreachable worker's before another takes it")
+      ->envname("SODASUMO_LEASE_SECONDS")
+      ->check(CLI::Range(3, 3600))
       ->capture_default_str();
   app.add_option("--workers", c.workers, "Bout worker threads (0: cores - 1, at least 1)")
       ->envname("SODASUMO_WORKERS")
@@ -298,6 +328,14 @@ std::optional<config> parse_config(int argc, const char* const* argv, int& exit_
       return std::nullopt;
     }
   }
+  c.role = role == "api" ? node_role::api : role == "worker" ? node_role::worker : node_role::all;
+  if (c.role != node_role::all && !c.database.starts_with("postgresql://") &&
+      !c.database.starts_with("postgres://")) {
+    std::cerr << "sodasumo-server: --role " << to_string(c.role)
+              << " needs a postgresql:// database; a SQLite file is one process's, which runs every role.\n";
+    exit_code = 2;
+    return std::nullopt;
+  }
   c.imports.hosts.allowed = host_list(import_hosts);
   c.imports.hosts.private_allowed = host_list(import_private_hosts);
   for (const auto& host : c.imports.hosts.private_allowed) {
@@ -320,6 +358,7 @@ std::optional<config> parse_config(int argc, const char* const* argv, int& exit_
   c.replay_cache_bytes = static_cast<std::size_t>(replay_cache_mb) << 20;
   c.synchronous_full = synchronous == "full";
   c.busy_timeout = std::chrono::milliseconds(busy_timeout_ms);
+  c.lease = std::chrono::seconds(lease_seconds);
   c.vector_kernels = *parse_vector_kernels(kernels);
   c.upload_quota.window = std::chrono::minutes(quota_minutes);
   c.ladder_settings.ruleset = *parse_ruleset(ruleset);

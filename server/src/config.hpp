@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "import/import_settings.hpp"
 #include "soda/vector_kernels.hpp"
@@ -15,10 +16,23 @@
 
 namespace soda::server {
 
+// What a process does in a fleet on one PostgreSQL database (docs/scale.md).
+enum class node_role {
+  all,     // everything: the default, and the only role on SQLite
+  api,     // serves the API, the web client and viewers; plays no queued bouts
+  worker,  // plays bouts and runs the matchmaker and the league scheduler (one node
+           // of the fleet at a time each); serves only /healthz and /metrics
+};
+std::string_view to_string(node_role r);
+
 struct config {
   std::string listen = "127.0.0.1:8080";  // host:port; port 0 picks a free one
   std::string database = "sodasumo.db";  // a SQLite path or a postgresql:// URL
   int db_connections = 8;                 // PostgreSQL sessions (SQLite: one)
+  node_role role = node_role::all;
+  std::string node_name;                  // names this process's bout leases; empty: the host's name
+  std::chrono::seconds lease{30};         // a claimed bout is another node's to play this long after
+                                          // its player's last renewal (every third of it)
   int workers = 0;     // bout threads; 0 = cores - 1, at least 1
   int io_threads = 0;  // HTTP threads; 0 = min(cores, 2)
   std::string web_root;  // static files for the web client; empty = none

@@ -325,8 +325,10 @@ TEST(Budgets, AtTheConnectionCapTheListenerPausesAndLogsAtMostOnceASecond) {
 TEST(Budgets, ABoutThatKeepsCrashingTheServerIsFailedAfterItsAttempts) {
   temp_dir dir;
   const auto db = dir.path() / "crashing.db";
+  // A short lease: on a shared database (PostgreSQL) a dead process's bout
+  // comes back when its lease ends, not when the next process starts.
   const std::vector<std::string> args = {"--workers", "1", "--no-ladder", "--placement-matches", "0",
-                                         "--max-bout-attempts", "2"};
+                                         "--max-bout-attempts", "2", "--lease-seconds", "3"};
   long long id = 0;
   for (int run = 1; run <= 2; ++run) {
     server_process server(db, args);
@@ -335,15 +337,20 @@ TEST(Budgets, ABoutThatKeepsCrashingTheServerIsFailedAfterItsAttempts) {
       id = challenge(server.port(), token, upload_id(server.port(), token, "bulldozer"),
                      upload_id(server.port(), token, "caterpillar"), 600, "classic");
     }
-    // The bout is in a worker's hands when the process dies (as a crash it
-    // caused would kill it).
-    ASSERT_TRUE(wait_for([&] { return status_of(server.port(), id) == "running"; }, 60));
+    // The bout is in a worker's hands, for the run-th time, when the process
+    // dies (as a crash it caused would kill it).
+    ASSERT_TRUE(wait_for(
+        [&] {
+          return query_int(*open_raw(db), "SELECT count(*) FROM bouts WHERE status = 'running' AND attempts = " +
+                                              std::to_string(run)) == 1;
+        },
+        60));
     server.kill(SIGKILL);
     server.wait();
   }
   server_process server(db, args);
+  ASSERT_TRUE(wait_for([&] { return status_of(server.port(), id) == "failed"; }, 30));
   const auto bout = http_get(server.port(), "/api/bouts/" + std::to_string(id)).json();
-  EXPECT_EQ(bout["status"], "failed");
   EXPECT_EQ(bout["error"], "crashed the server 2 times");
   EXPECT_NE(server.log().find("crashed the server 2 times"), std::string::npos) << server.log();
   // Its viewers are told so (an `error` message) instead of waiting for ever.

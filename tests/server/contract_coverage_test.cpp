@@ -28,15 +28,6 @@ void expect_code(const http_result& r, unsigned status, const std::string& code)
 }
 
 // A league start a day from now: within the year a season may be booked ahead.
-std::string tomorrow() {
-  const auto t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now() + std::chrono::hours(24));
-  std::tm utc{};
-  gmtime_r(&t, &utc);
-  char out[32];
-  std::strftime(out, sizeof out, "%Y-%m-%dT%H:%M:%SZ", &utc);
-  return out;
-}
-
 std::string league_body(const std::string& name) {
   return nlohmann::json{{"name", name}, {"start_at", tomorrow()}}.dump();
 }

@@ -15,28 +15,25 @@ namespace {
 
 using namespace soda::test;
 
-using soda::server::storage::sql::connection;
-
-std::int64_t count(connection& db, const std::string& sql) { return query_int(db, sql); }
-
 // The ladder's invariants, checked straight on the rows.
-// After a kill -9 bouts may be left running (the next start requeues them);
+// After a kill -9 bouts may be left running (on SQLite the next start
+// requeues them, on PostgreSQL their leases' end does);
 // after a clean stop none is.
 void expect_consistent_ladder(const std::filesystem::path& db_path, bool stopped_cleanly) {
   auto raw = open_raw(db_path);
-  connection& db = *raw;
+  auto& db = *raw;
   if (stopped_cleanly) {
-    EXPECT_EQ(count(db, "SELECT count(*) FROM bouts WHERE status = 'running'"), 0);
+    EXPECT_EQ(query_int(db, "SELECT count(*) FROM bouts WHERE status = 'running'"), 0);
   }
   // Every rated match has exactly its two legs done.
-  EXPECT_EQ(count(db, "SELECT count(*) FROM matches m WHERE status = 'done' AND "
+  EXPECT_EQ(query_int(db, "SELECT count(*) FROM matches m WHERE status = 'done' AND "
                       "(SELECT count(*) FROM bouts b WHERE b.match_id = m.id AND b.status = 'done') <> 2"),
             0);
   // Each pairing has one fact at most, and every done match is its pairing's.
-  EXPECT_EQ(count(db, "SELECT count(*) FROM (SELECT pairing_id FROM matches WHERE status = 'done' "
+  EXPECT_EQ(query_int(db, "SELECT count(*) FROM (SELECT pairing_id FROM matches WHERE status = 'done' "
                       "GROUP BY pairing_id HAVING count(*) > 1) AS twice"),
             0);
-  EXPECT_EQ(count(db, "SELECT count(*) FROM matches m WHERE status = 'done' AND NOT EXISTS "
+  EXPECT_EQ(query_int(db, "SELECT count(*) FROM matches m WHERE status = 'done' AND NOT EXISTS "
                       "(SELECT 1 FROM pairings p WHERE p.match_id = m.id AND p.status = 'done')"),
             0);
   // A crash may land between a fact and its refit (the next start refits);
@@ -65,7 +62,7 @@ TEST(Crash, KillNineInTheMiddleOfBoutsLosesNoResultAndWritesNoneTwice) {
   constexpr int bouts = 8;
   std::vector<int> ids;
   {
-    server_process server(db, {"--workers", "1", "--no-ladder", "--placement-matches", "0"});
+    server_process server(db, {"--workers", "1", "--no-ladder", "--placement-matches", "0", "--lease-seconds", "3"});
     const auto token = register_account(server.port(), "alice");
     const auto a = upload(server.port(), token, read_text(project_model_path("inchworm"))).json()["id"];
     const auto b = upload(server.port(), token, read_text(project_model_path("caterpillar"))).json()["id"];
@@ -84,7 +81,7 @@ TEST(Crash, KillNineInTheMiddleOfBoutsLosesNoResultAndWritesNoneTwice) {
   // microseconds between two bouts, so try up to three times.
   std::set<int> interrupted;
   for (int attempt = 0; attempt < 3 && interrupted.empty(); ++attempt) {
-    server_process server(db, {"--workers", "1", "--no-ladder"});
+    server_process server(db, {"--workers", "1", "--no-ladder", "--lease-seconds", "3"});
     ASSERT_TRUE(wait_for(
         [&] {
           const auto list = http_get(server.port(), "/api/bouts?limit=50").json()["bouts"];
@@ -102,9 +99,11 @@ TEST(Crash, KillNineInTheMiddleOfBoutsLosesNoResultAndWritesNoneTwice) {
     for (const auto& r : open_raw(db)->run("SELECT id FROM bouts WHERE status = 'running'").rows)
       interrupted.insert(static_cast<int>(r.int64(0)));
   }
-  ASSERT_EQ(interrupted.size(), 1u);
+  // On PostgreSQL a bout the first kill interrupted may still be running
+  // (its lease not yet over) when a later kill comes.
+  ASSERT_GE(interrupted.size(), 1u);
 
-  server_process again(db, {"--workers", "2", "--no-ladder"});
+  server_process again(db, {"--workers", "2", "--no-ladder", "--lease-seconds", "3"});
   ASSERT_TRUE(wait_for(
       [&] {
         for (int id : ids) {
@@ -124,9 +123,9 @@ TEST(Crash, KillNineInTheMiddleOfBoutsLosesNoResultAndWritesNoneTwice) {
   EXPECT_EQ(again.wait(), 0) << again.log();
 
   auto raw = open_raw(db);
-  EXPECT_EQ(count(*raw, "SELECT count(*) FROM bouts WHERE status = 'done'"), bouts);
+  EXPECT_EQ(query_int(*raw, "SELECT count(*) FROM bouts WHERE status = 'done'"), bouts);
   for (int id : interrupted) {
-    EXPECT_EQ(count(*raw, "SELECT attempts FROM bouts WHERE id = " + std::to_string(id)), 2);
+    EXPECT_GE(query_int(*raw, "SELECT attempts FROM bouts WHERE id = " + std::to_string(id)), 2);
   }
 }
 
@@ -134,7 +133,7 @@ TEST(Crash, TheLadderSurvivesKillNineAndStopsCleanlyOnSigterm) {
   temp_dir dir;
   const auto db = dir.path() / "ladder.db";
   const std::vector<std::string> args = {"--workers", "2", "--seconds", "15", "--placement-matches", "2",
-                                         "--seed-models", SODA_PROJECT_MODELS};
+                                         "--lease-seconds", "3", "--seed-models", SODA_PROJECT_MODELS};
   std::int64_t before = 0, interrupted = 0;
   {
     server_process server(db, args);
@@ -143,27 +142,28 @@ TEST(Crash, TheLadderSurvivesKillNineAndStopsCleanlyOnSigterm) {
     ASSERT_TRUE(wait_for(
         [&] {
           auto raw = open_raw(db);
-          return count(*raw, "SELECT count(*) FROM matches WHERE status = 'done'") >= 4;
+          return query_int(*raw, "SELECT count(*) FROM matches WHERE status = 'done'") >= 4;
         },
         120));
     server.kill(SIGKILL);
     server.wait();
     auto raw = open_raw(db);
-    before = count(*raw, "SELECT count(*) FROM matches WHERE status = 'done'");
+    before = query_int(*raw, "SELECT count(*) FROM matches WHERE status = 'done'");
     // Headless bouts take milliseconds, so the kill may land between two.
-    interrupted = count(*raw, "SELECT count(*) FROM bouts WHERE status = 'running'");
+    interrupted = query_int(*raw, "SELECT count(*) FROM bouts WHERE status = 'running'");
   }
   RecordProperty("interrupted_bouts", static_cast<int>(interrupted));
   expect_consistent_ladder(db, false);
   {
     server_process server(db, args);
     if (interrupted > 0) {
-      EXPECT_NE(server.log().find("back in the queue"), std::string::npos) << server.log();
+      EXPECT_TRUE(wait_for([&] { return server.log().find("back in the queue") != std::string::npos; }, 30))
+          << server.log();
     }
     ASSERT_TRUE(wait_for(
         [&] {
           auto raw = open_raw(db);
-          return count(*raw, "SELECT count(*) FROM matches WHERE status = 'done'") >= before + 4;
+          return query_int(*raw, "SELECT count(*) FROM matches WHERE status = 'done'") >= before + 4;
         },
         120));
     server.kill(SIGTERM);
@@ -173,7 +173,7 @@ TEST(Crash, TheLadderSurvivesKillNineAndStopsCleanlyOnSigterm) {
   expect_consistent_ladder(db, true);
   auto raw = open_raw(db);
   // The seed ran twice but uploaded each creature once.
-  EXPECT_EQ(count(*raw, "SELECT count(*) FROM models"), 13);
+  EXPECT_EQ(query_int(*raw, "SELECT count(*) FROM models"), 13);
 }
 
 }  // namespace

@@ -35,10 +35,12 @@ struct EventsTest : store_fixture {};
 bool play_until(test_store& s, events::bus& bus, const std::function<bool()>& done) {
   soda::server::metrics stats(std::vector<std::string>{});
   bouts::model_cache models(*s.db, bus);
-  bouts::worker_pool pool(*s.db, models, stats, bus, {1, false, 0}, nullptr, nullptr);
+  bouts::lease_keeper leases(*s.db, bus, {s.holder}, [] { return true; });
+  bouts::worker_pool pool(*s.db, models, stats, bus, leases, {1, false, 0}, nullptr, nullptr);
   pool.start();
   const bool held = wait_for(done, 120);
   pool.stop();
+  leases.stop();
   return held;
 }
 

@@ -81,15 +81,6 @@ void expect_refusal(const http_result& r, unsigned status, const std::string& co
 }
 
 // A league start the API takes: a day from now, ISO 8601 UTC.
-std::string tomorrow() {
-  const auto t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now() + std::chrono::hours(24));
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
-}
-
 // The same creature with one mass moved: a new model.
 std::string variant(const std::string& xml, double dy) {
   auto m = soda::load_model(xml).value();

@@ -19,15 +19,11 @@ namespace {
 using namespace soda::test;
 using nlohmann::json;
 
-std::int64_t count(soda::server::storage::sql::connection& db, const std::string& sql) {
-  return query_int(db, sql);
-}
-
 TEST(LeagueCrash, AKilledServerResumesTheSeasonAndPlaysNoFixtureTwice) {
   temp_dir dir;
   const auto db = dir.path() / "league.db";
   const std::vector<std::string> args = {"--workers", "1", "--no-ladder", "--placement-matches", "0",
-                                         "--min-round-interval", "0"};
+                                         "--min-round-interval", "0", "--lease-seconds", "3"};
   std::int64_t id = 0;
   {
     server_process server(db, args);
@@ -67,8 +63,8 @@ TEST(LeagueCrash, AKilledServerResumesTheSeasonAndPlaysNoFixtureTwice) {
   std::vector<int> interrupted;
   {
     auto raw = open_raw(db);
-    EXPECT_EQ(count(*raw, "SELECT status = 'running' FROM leagues WHERE id = " + std::to_string(id)), 1);
-    EXPECT_EQ(count(*raw, "SELECT count(*) FROM league_fixtures"), 12);
+    EXPECT_EQ(query_int(*raw, "SELECT status = 'running' FROM leagues WHERE id = " + std::to_string(id)), 1);
+    EXPECT_EQ(query_int(*raw, "SELECT count(*) FROM league_fixtures"), 12);
     for (const auto& r : raw->run("SELECT id FROM bouts WHERE kind = 'league' AND status = 'running'").rows)
       interrupted.push_back(static_cast<int>(r.int64(0)));
   }
@@ -87,21 +83,21 @@ TEST(LeagueCrash, AKilledServerResumesTheSeasonAndPlaysNoFixtureTwice) {
   EXPECT_EQ(again.wait(), 0) << again.log();
 
   auto raw = open_raw(db);
-  EXPECT_EQ(count(*raw, "SELECT count(*) FROM league_fixtures WHERE bout_id IS NULL"), 0);
-  EXPECT_EQ(count(*raw, "SELECT count(DISTINCT bout_id) FROM league_fixtures"), 12);
-  EXPECT_EQ(count(*raw, "SELECT count(*) FROM bouts WHERE kind = 'league'"), 12);
-  EXPECT_EQ(count(*raw, "SELECT count(*) FROM bouts WHERE kind = 'league' AND status = 'done'"), 12);
-  EXPECT_EQ(count(*raw, "SELECT count(*) FROM bouts b WHERE kind = 'league' AND NOT EXISTS "
+  EXPECT_EQ(query_int(*raw, "SELECT count(*) FROM league_fixtures WHERE bout_id IS NULL"), 0);
+  EXPECT_EQ(query_int(*raw, "SELECT count(DISTINCT bout_id) FROM league_fixtures"), 12);
+  EXPECT_EQ(query_int(*raw, "SELECT count(*) FROM bouts WHERE kind = 'league'"), 12);
+  EXPECT_EQ(query_int(*raw, "SELECT count(*) FROM bouts WHERE kind = 'league' AND status = 'done'"), 12);
+  EXPECT_EQ(query_int(*raw, "SELECT count(*) FROM bouts b WHERE kind = 'league' AND NOT EXISTS "
                        "(SELECT 1 FROM league_fixtures f WHERE f.bout_id = b.id)"),
             0);
   // An interrupted bout was played again under the same row and link.
   for (int bout : interrupted) {
     const auto b = std::to_string(bout);
-    EXPECT_EQ(count(*raw, "SELECT attempts FROM bouts WHERE id = " + b), 2) << "bout " << b;
-    EXPECT_EQ(count(*raw, "SELECT count(*) FROM league_fixtures WHERE bout_id = " + b), 1) << "bout " << b;
+    EXPECT_EQ(query_int(*raw, "SELECT attempts FROM bouts WHERE id = " + b), 2) << "bout " << b;
+    EXPECT_EQ(query_int(*raw, "SELECT count(*) FROM league_fixtures WHERE bout_id = " + b), 1) << "bout " << b;
   }
   // Each bout is the fixture it is linked to.
-  EXPECT_EQ(count(*raw, "SELECT count(*) FROM league_fixtures f JOIN bouts b ON b.id = f.bout_id "
+  EXPECT_EQ(query_int(*raw, "SELECT count(*) FROM league_fixtures f JOIN bouts b ON b.id = f.bout_id "
                        "WHERE b.left_id <> f.left_id OR b.right_id <> f.right_id"),
             0);
 }

@@ -84,8 +84,9 @@ struct LiveTest : ::testing::Test {
   std::string token;
   std::vector<long long> models;
 
-  void start(bool ladder = false) {
+  void start(bool ladder = false, std::chrono::seconds lease = std::chrono::seconds(30)) {
     auto c = test_config(dir.path() / "live.db");
+    c.lease = lease;
     c.ladder = ladder;
     c.ladder_settings.placement_matches = 0;
     c.ladder_settings.seconds = 2;
@@ -177,6 +178,30 @@ TEST_F(LiveTest, TheResultIsWithheldEverywhereUntilTheBroadcastEnds) {
   const auto after = bout(id);
   EXPECT_EQ(after["status"], "done");
   EXPECT_EQ(after["result"], (*log.result)["bout"]["result"]);
+}
+
+// A broadcast holds its bout (running) for the bout's length; its worker's
+// lease is renewed meanwhile, so no other node takes it and it is played once.
+TEST_F(LiveTest, ABroadcastLongerThanItsLeaseKeepsItAndIsPlayedOnce) {
+  start(false, std::chrono::seconds(3));
+  const auto id = challenge(8);
+  ws_viewer v(port, "/api/bouts/" + std::to_string(id) + "/live");
+  ASSERT_NO_FATAL_FAILURE(read_binaries(v, 2));
+  const auto lease_of = [&] {
+    const auto rows = open_raw(dir.path() / "live.db")
+                          ->run("SELECT COALESCE(lease_deadline, '') FROM bouts WHERE id = " + std::to_string(id))
+                          .rows;
+    return rows.empty() ? std::string() : rows.front().text(0);
+  };
+  const std::string first = lease_of();
+  ASSERT_FALSE(first.empty());
+  EXPECT_TRUE(wait_for([&] { return lease_of() > first; }, 6)) << "the lease was not renewed";
+  const auto log = watch(v);
+  ASSERT_TRUE(log.result.has_value());
+  EXPECT_EQ(bout(id)["status"], "done");
+  EXPECT_EQ(query_int(*open_raw(dir.path() / "live.db"), "SELECT attempts FROM bouts WHERE id = " + std::to_string(id)),
+            1);
+  EXPECT_EQ(lease_of(), "");
 }
 
 TEST_F(LiveTest, ALateJoinerStartsAtAKeyframeAndGoesOnLive) {

@@ -20,7 +20,6 @@
 #include "postgres_fixture.hpp"
 #include "server_fixture.hpp"
 #include "storage/database.hpp"
-#include "storage/postgres/bout_leases.hpp"
 #include "storage/postgres/migrations.hpp"
 #include "storage/sql/postgres_listener.hpp"
 #include "storage/sql/postgres_placeholders.hpp"
@@ -289,84 +288,6 @@ TEST_F(PostgresTest, TheSchemaHasSQLitesTablesColumnsIndexesAndTriggers) {
   }
   EXPECT_EQ(pg_indexes, names(lite, "index"));
   EXPECT_EQ(pg_triggers, names(lite, "trigger"));
-}
-
-constexpr const char* now = "2026-12-17T11:00:00.000Z";
-constexpr const char* deadline = "2026-12-17T11:00:30.000Z";
-
-TEST_F(PostgresTest, ClaimsFromConcurrentSessionsNeverShareABout) {
-  constexpr int bouts = 300, workers = 4;
-  auto setup = migrated(*this);
-  queue_bouts(*setup, bouts);
-  std::vector<std::vector<std::int64_t>> claimed(workers);
-  std::vector<std::thread> threads;
-  for (int w = 0; w < workers; ++w) {
-    threads.emplace_back([&, w] {
-      auto c = connect();
-      const std::string holder = "node:" + std::to_string(w);
-      for (;;) {
-        sql::transaction txn(*c, sql::transaction_mode::write);
-        const auto bout = postgres::claim_bout(txn, holder, now, deadline);
-        if (!bout) break;
-        // Held open a moment, as a real claim's transaction is, so the
-        // others' claims run while this row is locked and not yet committed.
-        std::this_thread::sleep_for(1ms);
-        txn.commit();
-        claimed[static_cast<std::size_t>(w)].push_back(bout->id);
-      }
-    });
-  }
-  for (auto& t : threads) t.join();
-
-  std::map<std::int64_t, std::string> by_claim;
-  std::size_t total = 0;
-  for (int w = 0; w < workers; ++w) {
-    for (const std::int64_t id : claimed[static_cast<std::size_t>(w)]) {
-      EXPECT_TRUE(by_claim.emplace(id, "node:" + std::to_string(w)).second) << "bout " << id << " twice";
-      ++total;
-    }
-  }
-  EXPECT_EQ(total, static_cast<std::size_t>(bouts));
-  std::map<std::int64_t, std::string> stored;
-  for (const sql::row& r :
-       setup->run("SELECT id, lease_holder FROM bouts WHERE status = 'running' AND attempts = 1 "
-                  "AND lease_deadline = '2026-12-17T11:00:30.000Z'")
-           .rows) {
-    stored.emplace(r.int64(0), r.text(1));
-  }
-  EXPECT_EQ(stored, by_claim);
-}
-
-TEST_F(PostgresTest, OnlyTheLeaseHolderRenewsOrCompletesAndAnExpiredLeaseIsRequeued) {
-  auto c = migrated(*this);
-  queue_bouts(*c, 2);
-  const postgres::bout_result result{"engine-1", 12, "left", 501, "0123456789abcdef"};
-  sql::transaction txn(*c, sql::transaction_mode::write);
-  const auto first = postgres::claim_bout(txn, "node:a", now, deadline);
-  const auto second = postgres::claim_bout(txn, "node:b", now, deadline);
-  ASSERT_TRUE(first && second);
-  EXPECT_FALSE(postgres::claim_bout(txn, "node:c", now, deadline));
-  EXPECT_FALSE(postgres::renew_lease(txn, first->id, "node:b", "2026-12-17T11:01:00.000Z"));
-  EXPECT_TRUE(postgres::renew_lease(txn, first->id, "node:a", "2026-12-17T11:02:00.000Z"));
-  EXPECT_FALSE(postgres::complete_bout(txn, first->id, "node:b", now, result));
-  EXPECT_TRUE(postgres::complete_bout(txn, first->id, "node:a", now, result));
-  EXPECT_FALSE(postgres::complete_bout(txn, first->id, "node:a", now, result));
-
-  // node:b's lease ran out at 11:00:30: its bout goes back, and b's late
-  // result is refused; the next claim plays it again.
-  EXPECT_EQ(postgres::requeue_expired(txn, "2026-12-17T11:00:31.000Z"), 1);
-  EXPECT_FALSE(postgres::complete_bout(txn, second->id, "node:b", now, result));
-  const auto again = postgres::claim_bout(txn, "node:c", now, deadline);
-  ASSERT_TRUE(again);
-  EXPECT_EQ(again->id, second->id);
-  EXPECT_EQ(again->attempts, 2);
-  txn.commit();
-  const sql::value id[] = {first->id};
-  const sql::row done =
-      c->run("SELECT status, score, winner, lease_holder FROM bouts WHERE id = ?", id).front();
-  EXPECT_EQ(done.text(0), "done");
-  EXPECT_EQ(done.int64(1), 12);
-  EXPECT_TRUE(done.is_null(3));
 }
 
 TEST_F(PostgresTest, ANotificationArrivesWhenItsTransactionCommits) {

@@ -173,6 +173,15 @@ std::string read_text(const std::filesystem::path& p) {
   return s.str();
 }
 
+std::string tomorrow() {
+  const auto t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now() + std::chrono::hours(24));
+  std::tm utc{};
+  gmtime_r(&t, &utc);
+  char out[32];
+  std::strftime(out, sizeof out, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return out;
+}
+
 server_process::server_process(const std::filesystem::path& db, std::vector<std::string> extra) {
   const auto dir = db.parent_path();
   const auto port_file = dir / ("port-" + std::to_string(std::random_device{}()));

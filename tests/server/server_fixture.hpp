@@ -73,6 +73,8 @@ std::string register_account(unsigned short port, const std::string& name);
 // Uploads a file's XML; returns the response.
 http_result upload(unsigned short port, const std::string& token, const std::string& xml,
                    const std::string& name = {});
+// This moment plus a day, as the API takes times ("2026-12-23T10:00:00Z").
+std::string tomorrow();
 // Polls until `done` holds or `seconds` pass; returns whether it held.
 bool wait_for(const std::function<bool()>& done, double seconds);
 

@@ -27,6 +27,7 @@ namespace soda::test {
 struct test_store {
   std::unique_ptr<server::storage::database> db;
   server::ladder::ladder_settings settings;
+  std::string holder = "test-node/1/00000000";
 
   explicit test_store(const std::string& path, server::ladder::ladder_settings s = {})
       : db(server::storage::database::open(test_database(path), server::storage::embedded_migrations(),
@@ -48,9 +49,11 @@ struct test_store {
     for (auto& r : rows) r.provisional = r.matches < settings.placement_matches;
     return rows;
   }
+  // This fixture plays as one worker, `holder`, with leases far from ending.
   auto claim_next_bout(bool live_ok = true) {
     return db->write([&](server::storage::sql::transaction& t) {
-      return server::storage::bouts::claim_next(t, live_ok, server::utc_now_text());
+      return server::storage::bouts::claim_next(t, live_ok, {holder, "9999-12-31T00:00:00.000Z"},
+                                                server::utc_now_text());
     });
   }
   auto enqueue_bout(const server::storage::bout_spec& spec, int priority) {
@@ -58,16 +61,16 @@ struct test_store {
                      server::utc_now_text());
   }
   auto finish_bout(server::storage::row_id id, const server::storage::stored_result& r, const std::string& e) {
-    return server::ladder::finish_bout(*db, id, r, e);
+    return server::ladder::finish_bout(*db, id, holder, r, e);
   }
   auto fail_bout(server::storage::row_id id, const std::string& error) {
-    return server::ladder::fail_bout(*db, id, error, settings.max_attempts);
+    return server::ladder::fail_bout(*db, id, holder, error, settings.max_attempts);
   }
   auto book_pairing(server::storage::row_id a, server::storage::row_id b, bool locating, const std::string& e) {
     return server::ladder::book_pairing(*db, settings, a, b, locating, e);
   }
   auto retire_model(server::storage::row_id id) { return server::ladder::retire_model(*db, id); }
-  int requeue_running() { return db->write(server::storage::bouts::requeue_running); }
+  int requeue_running() { return db->write(server::storage::bouts::requeue_abandoned, std::nullopt); }
   int queue_depth() { return db->read(server::storage::bouts::queue_depth); }
   auto matches_of(server::storage::row_id id, int limit) {
     return db->read(server::storage::pairings::matches_of, id, limit);

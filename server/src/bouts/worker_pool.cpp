@@ -32,12 +32,13 @@ void run_guarded(metrics& stats, const char* doing, F&& f) {
 }  // namespace
 
 worker_pool::worker_pool(storage::database& db, model_cache& models, metrics& m,
-                         events::bus& events, pool_settings settings, broadcaster* live,
-                         ladder_booker book_ladder)
+                         events::bus& events, const lease_keeper& leases, pool_settings settings,
+                         broadcaster* live, ladder_booker book_ladder)
     : db_(db),
       models_(models),
       metrics_(m),
       events_(events),
+      leases_(leases),
       settings_(settings),
       broadcaster_(live),
       book_ladder_(std::move(book_ladder)) {
@@ -124,10 +125,17 @@ void worker_pool::work() {
 
 bool worker_pool::run_one_bout() {
   const bool live_ok = broadcaster_ != nullptr && broadcaster_->has_room();
-  auto bout = db_.write([live_ok](storage::sql::transaction& t) {
-    return storage::bouts::claim_next(t, live_ok, utc_now_text());
+  // Counted before the claim commits, so the keeper never skips a renewal
+  // this bout needs.
+  ++holding_;
+  auto bout = db_.write([this, live_ok](storage::sql::transaction& t) {
+    return storage::bouts::claim_next(t, live_ok, {leases_.settings().holder, leases_.deadline_from_now()},
+                                      utc_now_text());
   });
-  if (!bout) return false;
+  if (!bout) {
+    --holding_;
+    return false;
+  }
   ++running_;
   const auto started = std::chrono::steady_clock::now();
   std::optional<storage::stored_result> stored;
@@ -150,10 +158,14 @@ bool worker_pool::run_one_bout() {
   if (stored && recording) {
     spdlog::debug("bout {} ({} v {}) played in {:.1f} ms; broadcasting", bout->id, bout->left_name,
                   bout->right_name, wall.count() * 1e3);
-    recording->broadcast([this, b = *bout, stored, wall]() mutable {
-      post([this, b = std::move(b), stored, wall]() mutable { settle(std::move(b), stored, {}, wall); });
-    });
-    return true;
+    try {
+      recording->broadcast([this, b = *bout, stored, wall]() mutable {
+        post([this, b = std::move(b), stored, wall]() mutable { settle(std::move(b), stored, {}, wall); });
+      });
+      return true;
+    } catch (const std::exception& e) {
+      spdlog::error("bout {}: cannot broadcast ({}); its result is stored at once", bout->id, e.what());
+    }
   }
   settle(std::move(*bout), stored, std::move(error), wall);
   return true;
@@ -161,25 +173,38 @@ bool worker_pool::run_one_bout() {
 
 void worker_pool::settle(storage::bout_record bout, std::optional<storage::stored_result> stored,
                          std::string error, std::chrono::duration<double> wall) {
+  // However this ends, the bout is no longer ours to renew: stored, taken
+  // by another node, or (the write failed) left to its lease's end.
+  struct release_hold {
+    std::atomic<int>& held;
+    ~release_hold() { --held; }
+  } released{holding_};
+  const std::string& holder = leases_.settings().holder;
   bool done = false;
   bool match_completed = false;
   std::vector<storage::bout_record> cancelled;
   try {
     if (stored) {
-      const auto outcome = ladder::finish_bout(db_, bout.id, *stored, std::string(engine_version));
+      const auto outcome = ladder::finish_bout(db_, bout.id, holder, *stored, std::string(engine_version));
       if (outcome) {
         done = true;
         match_completed = outcome->match_completed.has_value();
         bout.status = storage::bout_status::done;
         bout.result = stored;
       } else {
-        spdlog::warn("bout {}: finished elsewhere; this result was not stored", bout.id);
+        // Its lease ran out (this process stalled, or lost the database for
+        // longer than a lease) and another node has it, or it was cancelled.
+        spdlog::warn("bout {}: no longer this process's to finish; this result was not stored", bout.id);
+        return;
       }
     } else {
       spdlog::error("bout {} failed: {}", bout.id, error);
-      if (auto failed = ladder::fail_bout(db_, bout.id, error, settings_.pairing_attempts)) {
-        cancelled = std::move(failed->cancelled);
+      auto failed = ladder::fail_bout(db_, bout.id, holder, error, settings_.pairing_attempts);
+      if (!failed) {
+        spdlog::warn("bout {}: no longer this process's; its failure was not stored", bout.id);
+        return;
       }
+      cancelled = std::move(failed->cancelled);
       bout.status = storage::bout_status::failed;
       bout.error = error;
     }

@@ -8,9 +8,12 @@
 // Replays do not run here but on their own threads (replay_queue.hpp), so
 // they never delay a bout.
 //
+// Each claim is a lease in this process's name (lease_keeper.hpp, which
+// renews it), and a result is stored only while the lease is still ours.
 // stop() lets every worker finish the bout in its hands, so a graceful stop
 // never loses work; a bout interrupted by a crash goes back to the queue when
-// the next process starts (storage::bouts::requeue_running).
+// its lease ends, or at once when the next process starts on a database only
+// it uses.
 //
 // After storing a result (or a failure) the worker publishes bout_stored on
 // the bus and runs its subscribers itself (events/bus.hpp): a broadcast
@@ -29,6 +32,7 @@
 #include <vector>
 
 #include "bouts/broadcaster.hpp"
+#include "bouts/lease_keeper.hpp"
 #include "bouts/model_cache.hpp"
 #include "events/bus.hpp"
 #include "metrics.hpp"
@@ -53,7 +57,8 @@ class worker_pool {
   // `live` is where live bouts go (nothing: they are played straight); it
   // and `book_ladder` are used from start() on, not before.
   worker_pool(storage::database& db, model_cache& models, metrics& m, events::bus& events,
-              pool_settings settings, broadcaster* live, ladder_booker book_ladder);
+              const lease_keeper& leases, pool_settings settings, broadcaster* live,
+              ladder_booker book_ladder);
   ~worker_pool();
   worker_pool(const worker_pool&) = delete;
   worker_pool& operator=(const worker_pool&) = delete;
@@ -67,6 +72,8 @@ class worker_pool {
   // waiting at stop() run on the stopping thread, so none is dropped.
   void post(std::function<void()> job);
   int running() const { return running_.load(); }
+  // Bouts claimed and not yet settled: playing, or broadcasting their result.
+  int holding() const { return holding_.load(); }
 
  private:
   void work();
@@ -79,6 +86,7 @@ class worker_pool {
   model_cache& models_;
   metrics& metrics_;
   events::bus& events_;
+  const lease_keeper& leases_;
   pool_settings settings_;
   broadcaster* broadcaster_;
   ladder_booker book_ladder_;
@@ -89,6 +97,7 @@ class worker_pool {
   bool stopping_ = false;
   bool woken_ = false;
   std::atomic<int> running_{0};
+  std::atomic<int> holding_{0};
   std::vector<std::thread> threads_;
 };
 

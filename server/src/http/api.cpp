@@ -132,6 +132,15 @@ void api::dispatch(const request& req, const route_match& m, responder respond) 
   // sees it. Percent-escapes stay undecoded in paths, and queries check
   // what they decode to (request_parsing).
   if (auto refused = refuse_target(req)) return respond(std::move(*refused));
+  if (s_.settings.role == node_role::worker) {
+    // A worker answers its orchestrator only; clients use the api nodes.
+    const auto path = std::string_view(req.target()).substr(0, std::string_view(req.target()).find('?'));
+    if (path != "/healthz" && path != "/metrics") {
+      return respond(error_reply(req, beast_http::status::not_found, "worker_node",
+                                 "this node only plays bouts (--role worker); the API is on the api nodes",
+                                 {{"where", "target"}}));
+    }
+  }
   if (m.found) return m.found->fn(req, m, std::move(respond));
   if (!m.allow.empty()) {
     auto r = error_reply(req, beast_http::status::method_not_allowed, "method_not_allowed",

@@ -46,9 +46,10 @@ bool complete_match(transaction& t, row_id match_id, const std::string& now) {
 
 }  // namespace
 
-std::optional<finish_outcome> finish_bout(transaction& t, row_id id, const storage::stored_result& r,
-                                          const std::string& engine_version, const std::string& now) {
-  const auto ended = bouts::finish(t, id, r, engine_version, now);
+std::optional<finish_outcome> finish_bout(transaction& t, row_id id, const std::string& holder,
+                                          const storage::stored_result& r, const std::string& engine_version,
+                                          const std::string& now) {
+  const auto ended = bouts::finish(t, id, holder, r, engine_version, now);
   if (!ended) return std::nullopt;
   finish_outcome out;
   if (ended->match_id) pairings::lock_match(t, *ended->match_id);  // the other leg may end now too
@@ -59,9 +60,9 @@ std::optional<finish_outcome> finish_bout(transaction& t, row_id id, const stora
   return out;
 }
 
-std::optional<fail_outcome> fail_bout(transaction& t, row_id id, const std::string& error, int max_attempts,
-                                      const std::string& now) {
-  const auto ended = bouts::fail(t, id, error, now);
+std::optional<fail_outcome> fail_bout(transaction& t, row_id id, const std::string& holder,
+                                      const std::string& error, int max_attempts, const std::string& now) {
+  const auto ended = bouts::fail(t, id, holder, error, now);
   if (!ended) return std::nullopt;
   fail_outcome out;
   if (ended->match_id) {
@@ -119,21 +120,22 @@ std::optional<row_id> book_pairing(transaction& t, const ladder_settings& s, row
   return match_id;
 }
 
-std::optional<finish_outcome> finish_bout(storage::database& db, row_id id, const storage::stored_result& r,
-                                          const std::string& engine_version) {
+std::optional<finish_outcome> finish_bout(storage::database& db, row_id id, const std::string& holder,
+                                          const storage::stored_result& r, const std::string& engine_version) {
   return db.write([&](transaction& t) {
     // A league bout's end and its season's next step (leagues::advance_leagues)
     // are ordered alike on every node: the step after sees the result, and its
     // clock reading (the next round's `created`) comes after this `finished`.
     storage::leagues::lock_seasons_for_bout(t, id);
-    return finish_bout(t, id, r, engine_version, utc_now_text());
+    return finish_bout(t, id, holder, r, engine_version, utc_now_text());
   });
 }
 
-std::optional<fail_outcome> fail_bout(storage::database& db, row_id id, const std::string& error, int max_attempts) {
+std::optional<fail_outcome> fail_bout(storage::database& db, row_id id, const std::string& holder,
+                                      const std::string& error, int max_attempts) {
   return db.write([&](transaction& t) {
     storage::leagues::lock_seasons_for_bout(t, id);  // as in finish_bout
-    return fail_bout(t, id, error, max_attempts, utc_now_text());
+    return fail_bout(t, id, holder, error, max_attempts, utc_now_text());
   });
 }
 
@@ -151,12 +153,21 @@ std::optional<row_id> book_pairing(storage::database& db, const ladder_settings&
       [&](transaction& t) { return book_pairing(t, s, first, second, locating, engine_version, utc_now_text()); });
 }
 
-std::vector<row_id> fail_crashed_bouts(storage::database& db, int max_claims, int max_attempts) {
-  const auto ids = db.read([&](transaction& t) { return bouts::running_with_attempts(t, max_claims); });
-  // Each fails as any failure does, voiding the bout's match.
+recovery recover_abandoned(storage::database& db, const std::optional<std::string>& before, int max_claims,
+                           int max_attempts) {
+  recovery out;
   const auto reason = "crashed the server " + std::to_string(max_claims) + (max_claims == 1 ? " time" : " times");
-  for (const auto id : ids) fail_bout(db, id, reason, max_attempts);
-  return ids;
+  // Each fails as any failure does, voiding the bout's match, and only while
+  // the holder read here still holds it: a bout another node has requeued
+  // and claimed since is left to its new holder.
+  for (const auto& b : db.read([&](transaction& t) { return bouts::abandoned(t, before, max_claims); })) {
+    auto failed = fail_bout(db, b.id, b.holder, reason, max_attempts);
+    if (!failed) continue;
+    if (auto record = db.read(bouts::find, b.id)) out.failed.push_back(std::move(*record));
+    for (auto& c : failed->cancelled) out.cancelled.push_back(std::move(c));
+  }
+  out.requeued = db.write([&](transaction& t) { return bouts::requeue_abandoned(t, before); });
+  return out;
 }
 
 }  // namespace soda::server::ladder

@@ -28,9 +28,10 @@ struct finish_outcome {
   std::optional<storage::row_id> match_completed;  // the match whose second bout this was
 };
 
-// On the caller's transaction, with its `now` (stored form).
+// On the caller's transaction, with its `now` (stored form). finish_bout and
+// fail_bout change a bout only while `holder` holds its lease (storage/bouts.hpp).
 std::optional<finish_outcome> finish_bout(storage::sql::transaction& t, storage::row_id id,
-                                          const storage::stored_result& r,
+                                          const std::string& holder, const storage::stored_result& r,
                                           const std::string& engine_version, const std::string& now);
 // Bouts that were queued and are now failed because of it, as stored: whoever
 // publishes the first bout's end publishes theirs too (their viewers wait).
@@ -42,8 +43,9 @@ struct retirement {
   std::vector<storage::bout_record> cancelled;  // the queued bouts of its pending matches
 };
 
-std::optional<fail_outcome> fail_bout(storage::sql::transaction& t, storage::row_id id, const std::string& error,
-                                      int max_attempts, const std::string& now);
+std::optional<fail_outcome> fail_bout(storage::sql::transaction& t, storage::row_id id,
+                                      const std::string& holder, const std::string& error, int max_attempts,
+                                      const std::string& now);
 std::optional<retirement> retire_model(storage::sql::transaction& t, storage::row_id id, const std::string& now);
 int void_stale_bookings(storage::sql::transaction& t, const std::string& engine_version,
                         const std::string& now);
@@ -55,11 +57,12 @@ std::optional<storage::row_id> book_pairing(storage::sql::transaction& t, const 
                                             const std::string& engine_version, const std::string& now);
 
 // Each of the above in one write transaction at the clock's now. Nothing
-// changes, and nothing is returned, when the bout is not running.
-std::optional<finish_outcome> finish_bout(storage::database& db, storage::row_id id,
+// changes, and nothing is returned, when the bout is not running or not
+// `holder`'s.
+std::optional<finish_outcome> finish_bout(storage::database& db, storage::row_id id, const std::string& holder,
                                           const storage::stored_result& r, const std::string& engine_version);
-std::optional<fail_outcome> fail_bout(storage::database& db, storage::row_id id, const std::string& error,
-                                      int max_attempts);
+std::optional<fail_outcome> fail_bout(storage::database& db, storage::row_id id, const std::string& holder,
+                                      const std::string& error, int max_attempts);
 // Sets `retired` (once) and voids the model's pending matches, failing their
 // queued bouts. Returns the model as it is now.
 std::optional<retirement> retire_model(storage::database& db, storage::row_id id);
@@ -69,10 +72,18 @@ int void_stale_bookings(storage::database& db, const std::string& engine_version
 std::optional<storage::row_id> book_pairing(storage::database& db, const ladder_settings& s,
                                             storage::row_id first, storage::row_id second, bool locating,
                                             const std::string& engine_version);
-// Running bouts left by a previous process that were claimed `max_claims`
-// times or more (each claim ended in a crash) are failed with "crashed the
-// server N times" (their pairings get up to `max_attempts` matches); call
-// before requeueing the rest. Returns their ids.
-std::vector<storage::row_id> fail_crashed_bouts(storage::database& db, int max_claims, int max_attempts);
+// Bouts nobody plays any more (storage::bouts::abandoned: leases that ended
+// before `before`, or, without it, every running bout) go back to the queue,
+// but those claimed `max_claims` times or more fail with "crashed the server
+// N times" (each claim ended with its player gone); their pairings get up to
+// `max_attempts` matches. Safe on several nodes at once: each change is made
+// only while the lease is still the abandoned one.
+struct recovery {
+  std::vector<storage::bout_record> failed;     // as stored
+  std::vector<storage::bout_record> cancelled;  // their matches' other legs
+  int requeued = 0;
+};
+recovery recover_abandoned(storage::database& db, const std::optional<std::string>& before, int max_claims,
+                           int max_attempts);
 
 }  // namespace soda::server::ladder

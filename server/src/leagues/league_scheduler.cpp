@@ -19,8 +19,8 @@ constexpr std::chrono::milliseconds margin{5};
 
 }  // namespace
 
-league_scheduler::league_scheduler(storage::database& db, events::bus& events)
-    : db_(db), events_(events) {}
+league_scheduler::league_scheduler(storage::database& db, events::bus& events, std::function<bool()> may_run)
+    : db_(db), events_(events), may_run_(std::move(may_run)) {}
 
 league_scheduler::~league_scheduler() { stop(); }
 
@@ -47,24 +47,26 @@ void league_scheduler::notify() {
   cv_.notify_all();
 }
 
+std::chrono::milliseconds league_scheduler::pass() {
+  // On a fleet another node may be the scheduler: ask again at the next poll.
+  if (may_run_ && !may_run_()) return poll;
+  const auto p = advance_leagues(db_);
+  if (p.bouts_created > 0 || p.seasons_changed > 0) {
+    spdlog::info("leagues: {} bouts created, {} seasons changed", p.bouts_created, p.seasons_changed);
+    events_.publish(events::league_changed{std::nullopt, events::league_change::advanced});
+  }
+  if (p.bouts_created > 0) events_.publish(events::bouts_queued{p.bouts_created});
+  if (!p.next_due_seconds) return poll;
+  const auto due =
+      std::chrono::milliseconds(static_cast<std::int64_t>(std::ceil(*p.next_due_seconds * 1000.0)));
+  return std::clamp(due + margin, margin, poll);
+}
+
 void league_scheduler::loop() {
   while (true) {
     auto wait = poll;
     try {
-      const auto p = advance_leagues(db_);
-      if (p.bouts_created > 0 || p.seasons_changed > 0) {
-        spdlog::info("leagues: {} bouts created, {} seasons changed", p.bouts_created,
-                     p.seasons_changed);
-      }
-      if (p.bouts_created > 0 || p.seasons_changed > 0) {
-        events_.publish(events::league_changed{std::nullopt, events::league_change::advanced});
-      }
-      if (p.bouts_created > 0) events_.publish(events::bouts_queued{p.bouts_created});
-      if (p.next_due_seconds) {
-        const auto due = std::chrono::milliseconds(
-            static_cast<std::int64_t>(std::ceil(*p.next_due_seconds * 1000.0)));
-        wait = std::clamp(due + margin, margin, poll);
-      }
+      wait = pass();
     } catch (const std::exception& e) {
       spdlog::error("leagues: {}", e.what());
     }

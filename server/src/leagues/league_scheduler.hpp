@@ -16,6 +16,8 @@
 #pragma once
 
 #include <condition_variable>
+#include <chrono>
+#include <functional>
 #include <mutex>
 #include <thread>
 
@@ -26,8 +28,10 @@ namespace soda::server::leagues {
 
 class league_scheduler {
  public:
-  // Events are published on the scheduler's thread.
-  league_scheduler(storage::database& db, events::bus& events);
+  // Events are published on the scheduler's thread. A pass runs only while
+  // `may_run` says so (on a fleet: while this node holds the scheduler's
+  // node lock); nothing means always.
+  league_scheduler(storage::database& db, events::bus& events, std::function<bool()> may_run = {});
   ~league_scheduler();
   league_scheduler(const league_scheduler&) = delete;
   league_scheduler& operator=(const league_scheduler&) = delete;
@@ -40,9 +44,12 @@ class league_scheduler {
 
  private:
   void loop();
+  // One scheduling pass; how long until the next.
+  std::chrono::milliseconds pass();
 
   storage::database& db_;
   events::bus& events_;
+  std::function<bool()> may_run_;
   std::mutex mutex_;
   std::condition_variable cv_;
   bool stopping_ = false;

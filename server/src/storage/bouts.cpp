@@ -139,13 +139,14 @@ int queue_depth(sql::transaction& t) {
   return t.run("SELECT count(*) FROM bouts WHERE status = 'queued'").front().int32(0);
 }
 
-std::optional<bout_record> claim_next(sql::transaction& t, bool live_ok, const std::string& now) {
+std::optional<bout_record> claim_next(sql::transaction& t, bool live_ok, const lease& l,
+                                      const std::string& now) {
   // PostgreSQL: the inner SELECT skips the rows other sessions' claims hold,
   // so concurrent workers never wait on, or take, the same bout. SQLite's
   // write transaction already runs one claim at a time.
   static constexpr char pick[] =
-      "UPDATE bouts SET status = 'running', attempts = attempts + 1, started = ? WHERE id = "
-      "(SELECT id FROM bouts WHERE status = 'queued' ";
+      "UPDATE bouts SET status = 'running', attempts = attempts + 1, started = ?, lease_holder = ?, "
+      "lease_deadline = ? WHERE id = (SELECT id FROM bouts WHERE status = 'queued' ";
   static constexpr char tail[] = "ORDER BY priority, id LIMIT 1) RETURNING id";
   static constexpr char pg_tail[] = "ORDER BY priority, id LIMIT 1 FOR UPDATE SKIP LOCKED) RETURNING id";
   static constexpr auto any = join(pick, tail);
@@ -155,9 +156,16 @@ std::optional<bout_record> claim_next(sql::transaction& t, bool live_ok, const s
   const bool pg = t.dialect() == sql::dialect::postgresql;
   const std::string_view statement = pg ? (live_ok ? std::string_view(pg_any) : pg_not_live)
                                         : (live_ok ? std::string_view(any) : not_live);
-  const auto picked = t.run(statement, {now});
+  const auto picked = t.run(statement, {now, l.holder, l.deadline});
   if (picked.empty()) return std::nullopt;
   return find(t, picked.front().int64(0));
+}
+
+int renew_leases(sql::transaction& t, const std::string& holder, const std::string& deadline) {
+  return static_cast<int>(
+      t.run("UPDATE bouts SET lease_deadline = ? WHERE status = 'running' AND lease_holder = ?",
+            {deadline, holder})
+          .changes);
 }
 
 bool mark_live(sql::transaction& t, row_id id) {
@@ -173,23 +181,27 @@ std::optional<bout_record> best_queued_for_tv(sql::transaction& t) {
   return read_bout(r.front());
 }
 
-std::optional<ended> finish(sql::transaction& t, row_id id, const stored_result& r,
+std::optional<ended> finish(sql::transaction& t, row_id id, const std::string& holder, const stored_result& r,
                             const std::string& engine_version, const std::string& now) {
   return first_match(t.run(
       "UPDATE bouts SET status = 'done', finished = ?, engine_version = ?, score = ?, winner = ?, "
       "frames = ?, contact_frame = ?, contact_x = ?, trajectory_hash = ?, left_inverted = ?, "
-      "left_mirrored = ?, right_inverted = ?, right_mirrored = ?, tunnelled = ? "
-      "WHERE id = ? AND status = 'running' RETURNING match_id",
+      "left_mirrored = ?, right_inverted = ?, right_mirrored = ?, tunnelled = ?, lease_holder = NULL, "
+      "lease_deadline = NULL WHERE id = ? AND status = 'running' AND lease_holder = ? RETURNING match_id",
       {now, engine_version, std::int64_t{r.score}, name(r.winner), std::int64_t{r.frames},
        nullable(r.contact_frame), nullable(r.contact_x), r.trajectory_hash, flag(r.left_inverted),
        flag(r.left_mirrored), flag(r.right_inverted), flag(r.right_mirrored), std::int64_t{r.tunnelled},
-       id}));
+       id, holder}));
 }
 
-std::optional<ended> fail(sql::transaction& t, row_id id, const std::string& error, const std::string& now) {
-  return first_match(t.run("UPDATE bouts SET status = 'failed', error = ?, finished = ? "
-                           "WHERE id = ? AND status = 'running' RETURNING match_id",
-                           {error, now, id}));
+std::optional<ended> fail(sql::transaction& t, row_id id, const std::string& holder, const std::string& error,
+                          const std::string& now) {
+  // A row from before leases has no holder; only its recovery (holder "")
+  // fails it.
+  return first_match(t.run("UPDATE bouts SET status = 'failed', error = ?, finished = ?, lease_holder = NULL, "
+                           "lease_deadline = NULL WHERE id = ? AND status = 'running' AND "
+                           "COALESCE(lease_holder, '') = ? RETURNING match_id",
+                           {error, now, id, holder}));
 }
 
 std::vector<std::pair<int, int>> done_legs(sql::transaction& t, row_id match_id) {
@@ -221,25 +233,41 @@ std::vector<row_id> fail_queued_of_model_matches(sql::transaction& t, row_id mod
 int fail_active_of_stale_bookings(sql::transaction& t, const std::string& engine_version,
                                   const std::string& error, const std::string& now) {
   return static_cast<int>(
-      t.run("UPDATE bouts SET status = 'failed', error = ?, finished = ? "
-            "WHERE status IN ('queued', 'running') AND match_id IN "
+      t.run("UPDATE bouts SET status = 'failed', error = ?, finished = ?, lease_holder = NULL, "
+            "lease_deadline = NULL WHERE status IN ('queued', 'running') AND match_id IN "
             "(SELECT match_id FROM pairings WHERE status = 'booked' AND engine_version <> ?)",
             {error, now, engine_version})
           .changes);
 }
 
-std::vector<row_id> running_with_attempts(sql::transaction& t, int attempts) {
-  return ids_of(t.run("SELECT id FROM bouts WHERE status = 'running' AND attempts >= ?", {std::int64_t{attempts}}));
+std::vector<abandoned_bout> abandoned(sql::transaction& t, const std::optional<std::string>& before,
+                                      int min_attempts) {
+  const auto rows =
+      before ? t.run("SELECT id, COALESCE(lease_holder, ''), attempts FROM bouts WHERE status = 'running' "
+                     "AND (lease_deadline < ? OR lease_deadline IS NULL) AND attempts >= ? ORDER BY id",
+                     {*before, std::int64_t{min_attempts}})
+             : t.run("SELECT id, COALESCE(lease_holder, ''), attempts FROM bouts WHERE status = 'running' "
+                     "AND attempts >= ? ORDER BY id",
+                     {std::int64_t{min_attempts}});
+  std::vector<abandoned_bout> out;
+  out.reserve(rows.rows.size());
+  for (const auto& row : rows.rows) out.push_back({row.int64(0), row.text(1), row.int32(2)});
+  return out;
 }
 
-int requeue_running(sql::transaction& t) {
-  return static_cast<int>(
-      t.run("UPDATE bouts SET status = 'queued', started = NULL WHERE status = 'running'").changes);
+int requeue_abandoned(sql::transaction& t, const std::optional<std::string>& before) {
+  static constexpr char requeue[] =
+      "UPDATE bouts SET status = 'queued', started = NULL, lease_holder = NULL, lease_deadline = NULL "
+      "WHERE status = 'running' ";
+  static constexpr auto expired = join(requeue, "AND (lease_deadline < ? OR lease_deadline IS NULL)");
+  return static_cast<int>(before ? t.run(expired, {*before}).changes : t.run(requeue).changes);
 }
 
-bool requeue(sql::transaction& t, row_id id) {
-  return t.run("UPDATE bouts SET status = 'queued', started = NULL WHERE id = ? AND status = 'running'", {id})
-             .changes == 1;
+int release_leases(sql::transaction& t, const std::string& holder) {
+  return static_cast<int>(t.run("UPDATE bouts SET status = 'queued', started = NULL, lease_holder = NULL, "
+                                "lease_deadline = NULL WHERE status = 'running' AND lease_holder = ?",
+                                {holder})
+                              .changes);
 }
 
 }  // namespace soda::server::storage::bouts

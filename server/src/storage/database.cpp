@@ -35,7 +35,9 @@ std::unique_ptr<database> open_postgres_database(const std::string& url, std::si
     for (std::size_t i = 1; i < connections; ++i) pool.push_back(sql::open_postgres(url));
     spdlog::info("database {}: PostgreSQL, schema version {}, {} connections", label, version,
                  pool.size());
-    return std::make_unique<database>(std::move(pool));
+    auto db = std::make_unique<database>(std::move(pool));
+    db->set_session_opener([url] { return sql::open_postgres(url); });
+    return db;
   } catch (const sql::error& e) {
     throw std::runtime_error("cannot open the PostgreSQL database " + label + ": " + e.what());
   }

@@ -51,6 +51,16 @@ class database {
   database& operator=(const database&) = delete;
 
   sql::dialect dialect() const { return dialect_; }
+  // Whether other processes may use this database at once (PostgreSQL), so
+  // that what one process leaves running may be another's (bouts.hpp, leases).
+  bool shared() const { return dialect_ != sql::dialect::sqlite; }
+  // A session of its own, outside the pool, for what lives as long as a
+  // session does (node_lock.hpp); nothing on SQLite, whose one process holds
+  // everything already.
+  std::unique_ptr<sql::connection> open_session() const { return open_session_ ? open_session_() : nullptr; }
+  void set_session_opener(std::function<std::unique_ptr<sql::connection>()> opener) {
+    open_session_ = std::move(opener);
+  }
 
   template <class F, class... A>
   auto read(F&& f, A&&... args) {
@@ -102,6 +112,7 @@ class database {
   std::condition_variable free_;
   std::vector<std::unique_ptr<sql::connection>> idle_;
   sql::dialect dialect_;
+  std::function<std::unique_ptr<sql::connection>()> open_session_;
 };
 
 // SQLite's migrations on one connection (user_version, one transaction each).

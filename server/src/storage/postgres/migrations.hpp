@@ -24,6 +24,11 @@ std::span<const migration> postgres_migrations();
 // uses never share a key by accident): pg_advisory_lock takes a bigint.
 constexpr std::int64_t migration_lock_key = 0x50da'5000'0000'0001;  // "soda" schema changes
 constexpr std::int64_t season_lock_key = 0x50da'5000'0000'0002;     // league seasons (leagues::lock_seasons)
+// Session locks: the node holding one runs that part for the fleet
+// (node_lock.hpp). Their two-key form, (this, the schema's hash), so fleets
+// in different schemas of one database each have their own.
+constexpr std::int32_t matchmaker_lock_key = 0x50da'0003;
+constexpr std::int32_t league_scheduler_lock_key = 0x50da'0004;
 
 // Applies what is missing; returns the schema version after. Throws
 // sql::error, or std::runtime_error when the database is newer than `migrations`.

@@ -1,17 +1,19 @@
-// A fleet on one PostgreSQL database, as separate server processes: an api
-// node and two workers (docs/scale.md). Workers serve only their ops
-// endpoints; the api node, which plays nothing, sees the ladder the workers
-// play through relayed events; a worker killed with kill -9 mid-bout loses
-// nothing, since its bouts' leases end and the other worker plays them; no
-// bout is stored twice. PostgreSQL only (a SQLite file is one process's).
+// A fleet on one PostgreSQL database, as separate server processes: two api
+// nodes and two workers (docs/scale.md), with the ladder and a league running.
+// Workers serve only their ops endpoints; the api nodes, which play nothing,
+// see what the workers store through relayed events; a worker killed with
+// kill -9 mid-bout loses nothing, since its bouts' leases end and the other
+// worker plays them; the league completes; no bout is stored twice.
+// PostgreSQL only (a SQLite file is one process's).
 #include <gtest/gtest.h>
 
 #include <signal.h>
 
-#include <regex>
 #include <set>
+#include <sstream>
 
 #include "server_fixture.hpp"
+#include "utc_time.hpp"
 
 namespace {
 
@@ -24,10 +26,12 @@ std::int64_t fleet_count(const std::filesystem::path& db, const std::string& sql
 // The done bouts this process counted (its /metrics).
 long done_bouts(unsigned short port) {
   const auto text = http_get(port, "/metrics").body;
-  static const std::regex line(R"re(sodasumo_bouts_total\{kind="[a-z]+",status="done"\} (\d+))re");
   long total = 0;
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), line); it != std::sregex_iterator(); ++it) {
-    total += std::stol((*it)[1].str());
+  std::istringstream lines(text);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.starts_with("sodasumo_bouts_total{") && line.find("status=\"done\"} ") != std::string::npos) {
+      total += std::stol(line.substr(line.rfind(' ') + 1));
+    }
   }
   return total;
 }
@@ -37,14 +41,15 @@ std::vector<std::string> with(std::vector<std::string> args, const std::vector<s
   return args;
 }
 
-TEST(Fleet, AnApiNodeAndTwoWorkersShareTheLadderAndAKilledWorkerLosesNothing) {
+TEST(Fleet, TwoApiNodesAndTwoWorkersRunTheLadderAndALeagueAndAKilledWorkerLosesNothing) {
   if (!testing_postgres()) GTEST_SKIP() << "a fleet needs PostgreSQL (SODASUMO_TEST_POSTGRES)";
   temp_dir dir;
   const auto db = dir.path() / "fleet.db";
-  // Long bouts (600 s, some hundred ms of play), so the kill lands inside one.
+  // Long ladder bouts (600 s, some hundred ms of play), so a kill lands inside one.
   const std::vector<std::string> common = {"--seconds", "600", "--placement-matches", "2", "--lease-seconds", "3",
-                                           "--seed-models", SODA_PROJECT_MODELS};
-  server_process api(db, with(common, {"--role", "api", "--node-name", "api-1"}));
+                                           "--min-round-interval", "0"};
+  server_process api1(db, with(common, {"--role", "api", "--node-name", "api-1"}));
+  server_process api2(db, with(common, {"--role", "api", "--node-name", "api-2"}));
   auto w1 = std::make_unique<server_process>(db, with(common, {"--role", "worker", "--workers", "1",
                                                                "--node-name", "worker-1"}));
   server_process w2(db, with(common, {"--role", "worker", "--workers", "1", "--node-name", "worker-2"}));
@@ -54,19 +59,39 @@ TEST(Fleet, AnApiNodeAndTwoWorkersShareTheLadderAndAKilledWorkerLosesNothing) {
   EXPECT_EQ(refused.status, 404u);
   EXPECT_EQ(refused.json()["error"]["code"], "worker_node") << refused.body;
   EXPECT_EQ(http_get(w2.port(), "/healthz").status, 200u);
-  ASSERT_TRUE(wait_for([&] { return http_get(api.port(), "/api/ladder").json()["total"] == 13; }, 60));
 
-  // Both workers play (one matchmaker books for both).
+  // Models uploaded on one api node; a league made and entered on the other.
+  const auto token = register_account(api1.port(), "alice");
+  std::vector<long long> models;
+  for (const char* name : {"inchworm", "caterpillar", "bulldozer", "jelly_blob", "crab_scuttler", "big_wheel"}) {
+    const auto r = upload(api1.port(), token, read_text(project_model_path(name)), name);
+    ASSERT_EQ(r.status, 201u) << r.body;
+    models.push_back(r.json()["id"].get<long long>());
+  }
+  const auto start = std::chrono::floor<std::chrono::milliseconds>(std::chrono::system_clock::now()) +
+                     std::chrono::seconds(3);
+  const auto made = http_post(api2.port(), "/api/leagues",
+                              nlohmann::json{{"name", "fleet"}, {"seconds", 2}, {"round_interval", 2},
+                                             {"start_at", soda::server::format_utc(start)}}
+                                  .dump(),
+                              bearer(token));
+  ASSERT_EQ(made.status, 201u) << made.body;
+  const auto league = "/api/leagues/" + std::to_string(made.json()["id"].get<long long>());
+  for (std::size_t i = 0; i < 4; ++i) {
+    ASSERT_EQ(http_post(api2.port(), league + "/entries", nlohmann::json{{"model_id", models[i]}}.dump(),
+                        bearer(token))
+                  .status,
+              201u);
+  }
+
+  // Both workers play (one matchmaker books for both); the api nodes play nothing.
   ASSERT_TRUE(wait_for([&] { return done_bouts(w1->port()) >= 2 && done_bouts(w2.port()) >= 2; }, 120))
-      << api.log();
-  EXPECT_EQ(done_bouts(api.port()), 0);
+      << api1.log();
+  EXPECT_EQ(done_bouts(api1.port()) + done_bouts(api2.port()), 0);
 
   // Kill worker-1 while it holds a bout.
-  ASSERT_TRUE(wait_for(
-      [&] {
-        return fleet_count(db, "SELECT count(*) FROM bouts WHERE status = 'running' AND lease_holder LIKE 'worker-1/%'") > 0;
-      },
-      120));
+  const std::string held_by_w1 = "SELECT count(*) FROM bouts WHERE status = 'running' AND lease_holder LIKE 'worker-1/%'";
+  ASSERT_TRUE(wait_for([&] { return fleet_count(db, held_by_w1) > 0; }, 120));
   w1->kill(SIGKILL);
   EXPECT_EQ(w1->wait(), 128 + SIGKILL);
   std::set<std::int64_t> interrupted;
@@ -78,56 +103,55 @@ TEST(Fleet, AnApiNodeAndTwoWorkersShareTheLadderAndAKilledWorkerLosesNothing) {
   w1.reset();
   // Its bouts come back when their leases end, and worker-2 plays them.
   for (const auto id : interrupted) {
-    EXPECT_TRUE(wait_for([&] { return fleet_count(db, "SELECT count(*) FROM bouts WHERE status = 'done' AND id = " +
-                                                    std::to_string(id)) == 1; },
-                         60))
-        << "bout " << id;
+    const auto done = "SELECT count(*) FROM bouts WHERE status = 'done' AND id = " + std::to_string(id);
+    EXPECT_TRUE(wait_for([&] { return fleet_count(db, done) == 1; }, 60)) << "bout " << id;
     EXPECT_EQ(fleet_count(db, "SELECT attempts FROM bouts WHERE id = " + std::to_string(id)), 2);
   }
 
-  // A challenge asked of the api node is played by the worker left.
-  const auto token = register_account(api.port(), "alice");
-  const auto a = http_get(api.port(), "/api/ladder").json()["ladder"][0]["model"]["id"];
-  const auto b = http_get(api.port(), "/api/ladder").json()["ladder"][1]["model"]["id"];
-  const auto asked = http_post(api.port(), "/api/bouts", nlohmann::json{{"left", a}, {"right", b}, {"seconds", 5}}.dump(),
+  // A challenge asked of an api node is played by the worker left.
+  const auto asked = http_post(api1.port(), "/api/bouts",
+                               nlohmann::json{{"left", models[4]}, {"right", models[5]}, {"seconds", 5}}.dump(),
                                bearer(token));
   ASSERT_EQ(asked.status, 202u) << asked.body;
-  const auto id = asked.json()["id"].get<long long>();
-  EXPECT_TRUE(wait_for([&] { return http_get(api.port(), "/api/bouts/" + std::to_string(id)).json()["status"] == "done"; },
-                       60));
+  const auto bout = "/api/bouts/" + std::to_string(asked.json()["id"].get<long long>());
+  EXPECT_TRUE(wait_for([&] { return http_get(api2.port(), bout).json()["status"] == "done"; }, 60));
 
-  // The api node's ladder shows what the workers stored: every done match
+  // The league completes: every fixture played once, whoever played it.
+  ASSERT_TRUE(wait_for([&] { return http_get(api1.port(), league).json()["status"] == "done"; }, 240))
+      << http_get(api1.port(), league).body;
+  for (const auto& standing : http_get(api2.port(), league).json()["standings"]) EXPECT_EQ(standing["played"], 6);
+  EXPECT_EQ(fleet_count(db, "SELECT count(DISTINCT bout_id) FROM league_fixtures"), 12);
+  EXPECT_EQ(fleet_count(db, "SELECT count(*) FROM bouts WHERE kind = 'league' AND status = 'done'"), 12);
+  EXPECT_EQ(fleet_count(db, "SELECT count(*) FROM bouts WHERE kind = 'league'"), 12);
+
+  // Each api node's ladder shows what the workers stored: every done match
   // counted once for each of its two models.
   w2.kill(SIGTERM);
   EXPECT_EQ(w2.wait(), 0);
   const auto done_matches = fleet_count(db, "SELECT count(*) FROM matches WHERE status = 'done'");
   EXPECT_GT(done_matches, 0);
-  long shown = 0;
-  std::string last;
-  EXPECT_TRUE(wait_for(
-      [&] {
-        shown = 0;
-        const auto page = http_get(api.port(), "/api/ladder?limit=50");
-        last = page.body.substr(0, 300);
-        const auto body = page.json();
-        for (const auto& m : body["ladder"]) {
-          shown += m["matches"].get<long>();
-        }
-        return shown == 2 * done_matches;
-      },
-      30))
-      << shown << " model matches shown, " << done_matches << " matches done, "
-      << fleet_count(db, "SELECT CAST(sum(matches) AS bigint) FROM models") << " stored: " << last;
-  api.kill(SIGTERM);
-  EXPECT_EQ(api.wait(), 0);
+  for (auto* api : {&api1, &api2}) {
+    long shown = 0;
+    EXPECT_TRUE(wait_for(
+        [&] {
+          shown = 0;
+          const auto body = http_get(api->port(), "/api/ladder?limit=50").json();
+          for (const auto& m : body["ladder"]) shown += m["matches"].get<long>();
+          return shown == 2 * done_matches;
+        },
+        30))
+        << shown << " model matches shown, " << done_matches << " matches done";
+    api->kill(SIGTERM);
+    EXPECT_EQ(api->wait(), 0);
+  }
 
   // Nothing running, nothing stored twice.
   EXPECT_EQ(fleet_count(db, "SELECT count(*) FROM bouts WHERE status = 'running'"), 0);
   EXPECT_EQ(fleet_count(db, "SELECT count(*) FROM matches m WHERE status = 'done' AND "
-                      "(SELECT count(*) FROM bouts b WHERE b.match_id = m.id AND b.status = 'done') <> 2"),
+                            "(SELECT count(*) FROM bouts b WHERE b.match_id = m.id AND b.status = 'done') <> 2"),
             0);
   EXPECT_EQ(fleet_count(db, "SELECT count(*) FROM (SELECT pairing_id FROM matches WHERE status = 'done' "
-                      "GROUP BY pairing_id HAVING count(*) > 1) AS twice"),
+                            "GROUP BY pairing_id HAVING count(*) > 1) AS twice"),
             0);
 }
 

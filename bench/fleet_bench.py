@@ -119,7 +119,7 @@ def upload_thousand(port):
 
 
 def ladder_reads(tmp):
-    quiet = ("--no-ladder", "--placement-matches", "0", "--upload-quota", "100000")
+    quiet = ("--no-ladder", "--placement-matches", "0", "--upload-quota", "100000", "--costly-per-minute", "1000000")
     lite = node(os.path.join(tmp, "reads.db"), tmp, *quiet)
     schema = f"fleet_reads_{os.getpid()}"
     psql(URL, f"CREATE SCHEMA {schema}")

@@ -75,7 +75,7 @@ def wrk(port, path):
 
 def ladder_benchmark(tmp):
     proc, port = start(os.path.join(tmp, "ladder.db"), "--no-ladder", "--placement-matches", "0",
-                       "--upload-quota", "100000")
+                       "--upload-quota", "100000", "--costly-per-minute", "1000000")
     try:
         _, body = request(port, "POST", "/api/accounts", json.dumps({"name": "bench"}).encode())
         token = json.loads(body)["token"]

@@ -29,8 +29,9 @@ namespace net = boost::asio;
 
 namespace {
 
-ladder::service_settings ladder_service_settings(const config& c) {
+ladder::service_settings ladder_service_settings(const config& c, std::function<bool()> writes_back) {
   ladder::service_settings s;
+  s.writes_back = std::move(writes_back);
   s.engine_version = std::string(bouts::engine_version);
   s.booking = c.ladder;
   s.matchmaking.established_facts = c.ladder_settings.placement_matches;
@@ -89,7 +90,11 @@ app::app(config c)
         metrics_.record_handler_error(failure_source::event, false);
         spdlog::error("a subscriber to {} failed: {}", event, what);
       }),
-      ladder_service_(*db_, config_.ladder_settings, events_, ladder_service_settings(config_)),
+      ladder_service_(*db_, config_.ladder_settings, events_,
+                      ladder_service_settings(config_,
+                                              [this] {
+                                                return config_.role != node_role::api && matchmaker_lock_.held();
+                                              })),
       ladder_(*db_, config_.ladder_settings.placement_matches,
               [this] { return ladder_service_.progress_json(); }),
       models_(*db_, events_),
@@ -108,14 +113,11 @@ app::app(config c)
       matchmaker_lock_(*db_, storage::postgres::matchmaker_lock_key, "matchmaker"),
       scheduler_lock_(*db_, storage::postgres::league_scheduler_lock_key, "league scheduler"),
       pool_(*db_, models_, metrics_, events_, leases_,
-            {config_.resolved_workers(), true, 0, config_.ladder_settings.max_attempts}, &live_,
-            [this](int pending) {
-              bool taken = false;
-              if (!matchmaker_lock_.held(&taken)) return 0;
-              // Another node booked meanwhile: what this one knows is stale.
-              if (taken) ladder_service_.models_changed();
-              return ladder_service_.book(pending);
-            }),
+            {config_.resolved_workers(), true,
+             config_.pending_matches > 0 ? config_.pending_matches : db_->shared() ? 32 : 0,
+             config_.ladder_settings.max_attempts},
+            &live_,
+            [this](int pending) { return book_ladder(pending); }),
       leagues_(*db_, events_, [this] { return scheduler_lock_.held(); }),
       imports_(config_.imports),
       api_({config_, *db_, ladder_, pool_, replays_, metrics_, live_, ladder_service_, imports_,
@@ -160,17 +162,25 @@ app::app(config c)
 void app::wire_events() {
   using namespace events;
   // A fact, or a failed attempt: refit (here, on the worker that stored it).
+  // On a fleet a worker that is not the matchmaker shows no ladder: it skips the fit.
   events_.subscribe<bout_stored>([this](const bout_stored& e) {
-    if (e.bout.match_id && (e.match_completed || e.bout.status == storage::bout_status::failed)) {
-      ladder_service_.match_settled(*e.bout.match_id);
-    }
+    if (!e.bout.match_id || !(e.match_completed || e.bout.status == storage::bout_status::failed)) return;
+    if (config_.role == node_role::worker && !matchmaker_lock_.held()) return;
+    ladder_service_.match_settled(*e.bout.match_id);
+    // On a fleet the matchmaker books the next match now rather than when its
+    // own workers next run dry, so the other nodes' workers do not wait on it.
+    if (db_->shared() && config_.role != node_role::api) book_ladder(pool_.pending_target());
   });
   // Ends its broadcast, or hands its waiting viewers a replay.
   events_.subscribe<bout_stored>([this](const bout_stored& e) { live_.on_stored(e.bout); });
   events_.subscribe<bout_stored>([this](const bout_stored& e) {
     if (e.bout.spec.kind == storage::bout_kind::league) leagues_.notify();
   });
-  events_.subscribe<ladder_changed>([this](const ladder_changed&) { ladder_.invalidate(); });
+  events_.subscribe<ladder_changed>([this](const ladder_changed& e) {
+    ladder_.invalidate();
+    // Matches booked, here or by the matchmaker on another node: idle workers claim them now.
+    if (e.change == ladder_change::booked) pool_.wake();
+  });
   events_.subscribe<model_changed>([this](const model_changed& e) {
     if (e.change == model_change::natural_direction) return;  // no ranking or pairing changes
     ladder_service_.models_changed();
@@ -195,6 +205,14 @@ app::~app() {
   pool_.stop();
   leases_.stop();
   if (relay_) relay_->stop();
+}
+
+int app::book_ladder(int pending) {
+  bool taken = false;
+  if (!matchmaker_lock_.held(&taken)) return 0;
+  // Another node booked meanwhile: what this one knows is stale.
+  if (taken) ladder_service_.models_changed();
+  return ladder_service_.book(pending);
 }
 
 void app::seed(const std::string& folder) {

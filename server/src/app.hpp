@@ -68,6 +68,8 @@ class app {
  private:
   void wire_events();
   void seed(const std::string& folder);
+  // Books ladder matches up to `pending` if this node runs the matchmaker.
+  int book_ladder(int pending);
   void shutdown();
 
   config config_;

@@ -89,6 +89,12 @@ std::optional<config> parse_config(int argc, const char* const* argv, int& exit_
       ->envname("SODASUMO_LEASE_SECONDS")
       ->check(CLI::Range(3, 3600))
       ->capture_default_str();
+  app.add_option("--pending-matches", c.pending_matches,
+                 "Ladder matches the matchmaker keeps booked ahead (0: 2 per worker thread; on PostgreSQL, "
+                 "where one matchmaker books for every worker of the fleet, 32)")
+      ->envname("SODASUMO_PENDING_MATCHES")
+      ->check(CLI::Range(0, 10000))
+      ->capture_default_str();
   app.add_option("--workers", c.workers, "Bout worker threads (0: cores - 1, at least 1)")
       ->envname("SODASUMO_WORKERS")
       ->check(CLI::Range(0, 256));

@@ -31,6 +31,7 @@ struct config {
   int db_connections = 8;                 // PostgreSQL sessions (SQLite: one)
   node_role role = node_role::all;
   std::string node_name;                  // names this process's bout leases; empty: the host's name
+  int pending_matches = 0;  // ladder matches booked ahead; 0: 2 per worker thread, 32 on PostgreSQL
   std::chrono::seconds lease{30};         // a claimed bout is another node's to play this long after
                                           // its player's last renewal (every third of it)
   int workers = 0;     // bout threads; 0 = cores - 1, at least 1

@@ -108,7 +108,7 @@ TEST_F(LadderStoreTest, TheServiceFitsFactsAndGoesIdleWhenTheRoundRobinIsDone) {
   store s(db, {});
   add_models(s, 5);
   events::bus events;
-  ladder::ladder_service service(*s.db, s.settings, events, {"e", true, {}, {}});
+  ladder::ladder_service service(*s.db, s.settings, events, {"e", true, {}, {}, {}});
   service.start();
   EXPECT_FALSE(service.idle());
   int booked = 0, bouts = 0;
@@ -164,14 +164,14 @@ TEST_F(LadderStoreTest, FactsOfAnOlderEngineShowAsStaleUntilReplayed) {
     store s(db, {});
     add_models(s, 3);
     events::bus events;
-    ladder::ladder_service service(*s.db, s.settings, events, {"engine/1", true, {}, {}});
+    ladder::ladder_service service(*s.db, s.settings, events, {"engine/1", true, {}, {}, {}});
     service.start();
     while (service.book(1)) play_all(s, "engine/1", &service);
     EXPECT_EQ(service.progress_json()["pairings_played"], 3);
   }
   store s(db, {});
   events::bus events;
-  ladder::ladder_service service(*s.db, s.settings, events, {"engine/2", true, {}, {}});
+  ladder::ladder_service service(*s.db, s.settings, events, {"engine/2", true, {}, {}, {}});
   service.start();
   auto progress = service.progress_json();
   EXPECT_EQ(progress["pairings_played"], 0);
@@ -245,7 +245,7 @@ TEST_F(LadderStoreTest, AnOldDatabaseCollapsesRepeatsToOneFactAndReportsDisagree
   spdlog::default_logger()->sinks().push_back(sink);
   store s(db, {});
   events::bus events;
-  ladder::ladder_service service(*s.db, s.settings, events, {"e", true, {}, {}});
+  ladder::ladder_service service(*s.db, s.settings, events, {"e", true, {}, {}, {}});
   service.start();
   spdlog::default_logger()->sinks().pop_back();
 

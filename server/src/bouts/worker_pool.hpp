@@ -72,6 +72,8 @@ class worker_pool {
   // waiting at stop() run on the stopping thread, so none is dropped.
   void post(std::function<void()> job);
   int running() const { return running_.load(); }
+  // Ladder matches the pool keeps booked ahead.
+  int pending_target() const { return settings_.pending_ladder_matches; }
   // Bouts claimed and not yet settled: playing, or broadcasting their result.
   int holding() const { return holding_.load(); }
 

@@ -186,10 +186,12 @@ void ladder_service::reload(std::optional<row_id> new_match) {
       }
     }
   }
-  db_.write([&](storage::sql::transaction& t) {
-    storage::models::write_fit(t, rows);
-    storage::pairings::add_history(t, history);
-  });
+  if (!settings_.writes_back || settings_.writes_back()) {
+    db_.write([&](storage::sql::transaction& t) {
+      storage::models::write_fit(t, rows);
+      storage::pairings::add_history(t, history);
+    });
+  }
   dirty_ = false;
   const std::chrono::duration<double> took = std::chrono::steady_clock::now() - started;
   stats_ = {n, static_cast<int>(facts.size()), fit_.newton_steps, fit_.cg_iterations, took.count()};
@@ -204,7 +206,7 @@ void ladder_service::fill_history() {
   for (std::size_t f = 0; f < state_.facts.size(); ++f) {
     if (!state_.facts[f].has_history) missing.push_back(f);
   }
-  if (missing.empty()) return;
+  if (missing.empty() || (settings_.writes_back && !settings_.writes_back())) return;
   constexpr std::size_t limit = 20000;
   if (missing.size() > limit) {
     spdlog::warn("ladder: {} facts have no rating history; more than {}, so none is filled in",

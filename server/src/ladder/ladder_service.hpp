@@ -16,6 +16,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -37,6 +38,10 @@ struct service_settings {
   bool booking = true;  // false with --no-ladder: facts are still fitted
   rating::fit_parameters fit;
   matchmaking_parameters matchmaking;
+  // Whether this node writes its fits back (ratings, rating history). On a
+  // fleet one node does (the matchmaker's); the others fit for their own
+  // views and read the stored ratings. Nothing: always.
+  std::function<bool()> writes_back;
 };
 
 struct fit_stats {

@@ -64,6 +64,7 @@ if(SODA_BUILD_SERVER)
     server/lease_test.cpp
     server/fleet_test.cpp
     server/relay_test.cpp
+    server/fleet_parts_test.cpp
     server/ladder_store_test.cpp
     server/ladder_api_test.cpp
     server/api_test.cpp
@@ -92,6 +93,11 @@ if(SODA_BUILD_SERVER)
     SODA_SERVER_BINARY="$<TARGET_FILE:sodasumo-server>"
     SODA_CLI_BINARY="$<TARGET_FILE:sodasumo>")
   add_dependencies(server_tests sodasumo-server sodasumo)
+  # Each test file is a translation unit of its own (with the headers below
+  # precompiled): test files keep their small helpers in anonymous
+  # namespaces, and unity batches, which regroup whenever a file is added,
+  # made same-named helpers of different files collide.
+  set_target_properties(server_tests PROPERTIES UNITY_BUILD OFF)
   target_precompile_headers(server_tests PRIVATE
     <boost/asio.hpp> <boost/beast/core.hpp> <boost/beast/http.hpp> <boost/beast/websocket.hpp>
     <nlohmann/json.hpp> <gtest/gtest.h>)

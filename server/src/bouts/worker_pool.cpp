@@ -128,10 +128,16 @@ bool worker_pool::run_one_bout() {
   // Counted before the claim commits, so the keeper never skips a renewal
   // this bout needs.
   ++holding_;
-  auto bout = db_.write([this, live_ok](storage::sql::transaction& t) {
-    return storage::bouts::claim_next(t, live_ok, {leases_.settings().holder, leases_.deadline_from_now()},
-                                      utc_now_text());
-  });
+  std::optional<storage::bout_record> bout;
+  try {
+    bout = db_.write([this, live_ok](storage::sql::transaction& t) {
+      return storage::bouts::claim_next(t, live_ok, {leases_.settings().holder, leases_.deadline_from_now()},
+                                        utc_now_text());
+    });
+  } catch (...) {
+    --holding_;  // nothing was claimed
+    throw;
+  }
   if (!bout) {
     --holding_;
     return false;

@@ -34,9 +34,13 @@ std::shared_ptr<ladder_cache::snapshot> ladder_cache::current() {
   }
   auto s = std::make_shared<snapshot>();
   s->generation = wanted;
+  // Progress first, rows second: progress says idle only once the last fit
+  // is written and announced (ladder_service::idle), so rows read after it
+  // are that fit's. Read the other way round, a reader during the last
+  // refit could be served the rows before it beside an idle progress.
+  if (progress_) s->progress = progress_();
   s->rows = db_.read(storage::models::ladder);
   for (auto& row : s->rows) row.provisional = row.matches < placement_matches_;
-  if (progress_) s->progress = progress_();
   for (std::size_t i = 0; i < s->rows.size(); ++i) {
     s->ranks.emplace(s->rows[i].model_id, static_cast<int>(i) + 1);
   }

@@ -1136,6 +1136,11 @@ paths:
                   generation: {type: integer, description: changes whenever the ladder does}
                   progress: {$ref: '#/components/schemas/LadderProgress'}
         '400': {$ref: '#/components/responses/error'}
+        '404':
+          description: "Code `worker_node`: this process runs with --role worker, which answers only /healthz and /metrics (every route but those two answers so there; docs/scale.md)"
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Error'}
         '500': {$ref: '#/components/responses/internal'}
   /api/ladder/progress:
     get:

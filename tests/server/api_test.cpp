@@ -42,7 +42,7 @@ struct ApiTest : ::testing::Test {
   std::string xml(const std::string& name) { return read_text(project_model_path(name)); }
 };
 
-void expect_error(const http_result& r, unsigned status, const std::string& code) {
+void expect_api_error(const http_result& r, unsigned status, const std::string& code) {
   EXPECT_EQ(r.status, status) << r.body;
   EXPECT_EQ(r.header("content-type"), "application/json");
   const auto j = nlohmann::json::parse(r.body, nullptr, false);
@@ -57,10 +57,10 @@ TEST_F(ApiTest, HealthAndJsonErrorsForUnknownRoutesAndMethods) {
   const auto h = http_get(port, "/healthz");
   EXPECT_EQ(h.status, 200u);
   EXPECT_EQ(h.json()["status"], "ok");
-  expect_error(http_get(port, "/api/nothing"), 404, "not_found");
+  expect_api_error(http_get(port, "/api/nothing"), 404, "not_found");
   connection c(port);
-  expect_error(c.request("DELETE", "/api/models"), 405, "method_not_allowed");
-  expect_error(http_get(port, "/api/models/abc"), 404, "not_found");
+  expect_api_error(c.request("DELETE", "/api/models"), 405, "method_not_allowed");
+  expect_api_error(http_get(port, "/api/models/abc"), 404, "not_found");
   // HEAD wherever GET is: GET's status and Content-Length, no body, and the
   // connection goes on (no stray body bytes in it).
   for (const char* target : {"/healthz", "/api/ladder", "/api/models/abc"}) {
@@ -73,7 +73,7 @@ TEST_F(ApiTest, HealthAndJsonErrorsForUnknownRoutesAndMethods) {
     EXPECT_EQ(head.header("content-type"), get.header("content-type"));
   }
   EXPECT_EQ(c.request("GET", "/healthz").json()["status"], "ok");
-  expect_error(http_get(port, "/api/ladder?limit=0"), 400, "bad_parameter");
+  expect_api_error(http_get(port, "/api/ladder?limit=0"), 400, "bad_parameter");
   EXPECT_EQ(http_get(port, "/api/ladder?limit=0").json()["error"]["where"], "limit");
 }
 
@@ -83,11 +83,11 @@ TEST_F(ApiTest, Accounts) {
   ASSERT_EQ(r.status, 201u) << r.body;
   const auto token = r.json()["token"].get<std::string>();
   EXPECT_EQ(token.size(), 4u + 64u);
-  expect_error(http_post(port, "/api/accounts", R"({"name":"alice"})"), 409, "name_taken");
-  expect_error(http_post(port, "/api/accounts", R"({"name":"no spaces"})"), 400, "bad_name");
-  expect_error(http_post(port, "/api/accounts", "not json"), 400, "bad_request");
-  expect_error(http_get(port, "/api/accounts/me"), 401, "unauthorized");
-  expect_error(http_get(port, "/api/accounts/me", bearer("sst_wrong")), 401, "unauthorized");
+  expect_api_error(http_post(port, "/api/accounts", R"({"name":"alice"})"), 409, "name_taken");
+  expect_api_error(http_post(port, "/api/accounts", R"({"name":"no spaces"})"), 400, "bad_name");
+  expect_api_error(http_post(port, "/api/accounts", "not json"), 400, "bad_request");
+  expect_api_error(http_get(port, "/api/accounts/me"), 401, "unauthorized");
+  expect_api_error(http_get(port, "/api/accounts/me", bearer("sst_wrong")), 401, "unauthorized");
   const auto me = http_get(port, "/api/accounts/me", bearer(token));
   EXPECT_EQ(me.status, 200u);
   EXPECT_EQ(me.json()["name"], "alice");
@@ -123,30 +123,30 @@ TEST_F(ApiTest, UploadsGoodBadDuplicateOversizeUnauthenticatedAndOverQuota) {
   ASSERT_NE(at, std::string::npos);
   broken.replace(at, 14, "refid=\"Mass#999\"");
   const auto bad = upload(port, token, broken, "broken");
-  expect_error(bad, 422, "invalid_model");
+  expect_api_error(bad, 422, "invalid_model");
   EXPECT_NE(bad.json()["error"]["message"].get<std::string>().find("Mass#999"), std::string::npos)
       << bad.body;
   EXPECT_NE(bad.json()["error"]["where"].get<std::string>().find("line"), std::string::npos)
       << bad.body;
-  expect_error(upload(port, token, "<html><body>hi</body></html>"), 422, "invalid_model");
-  expect_error(upload(port, token, ""), 422, "invalid_model");
+  expect_api_error(upload(port, token, "<html><body>hi</body></html>"), 422, "invalid_model");
+  expect_api_error(upload(port, token, ""), 422, "invalid_model");
 
   const auto dup = upload(port, token, xml("inchworm"), "again");
-  expect_error(dup, 409, "duplicate_model");
+  expect_api_error(dup, 409, "duplicate_model");
   EXPECT_EQ(dup.json()["error"]["existing_id"], m["id"]);
 
-  expect_error(upload(port, token, std::string((1 << 20) + 1, ' ')), 413, "payload_too_large");
-  expect_error(upload(port, "sst_nobody", xml("caterpillar")), 401, "unauthorized");
+  expect_api_error(upload(port, token, std::string((1 << 20) + 1, ' ')), 413, "payload_too_large");
+  expect_api_error(upload(port, "sst_nobody", xml("caterpillar")), 401, "unauthorized");
   {
     header_map h;
     h["Content-Type"] = "application/xml";
-    expect_error(http_post(port, "/api/models", xml("caterpillar"), h), 401, "unauthorized");
+    expect_api_error(http_post(port, "/api/models", xml("caterpillar"), h), 401, "unauthorized");
   }
 
   ASSERT_EQ(upload(port, token, xml("caterpillar")).status, 201u);
   ASSERT_EQ(upload(port, token, xml("box_trotter")).status, 201u);
   const auto over = upload(port, token, xml("big_wheel"));
-  expect_error(over, 429, "rate_limited");
+  expect_api_error(over, 429, "rate_limited");
   EXPECT_GT(std::stoi(over.header("retry-after")), 0);
 
   // Nothing was lost along the way, and the server still serves.
@@ -232,7 +232,7 @@ TEST_F(ApiTest, TheLadderFillsIn) {
 
   // Retiring: only the owner; the model leaves the ladder but keeps its page.
   const auto other = register_account(port, "bob");
-  expect_error(http_post(port, "/api/models/" + std::to_string(id) + "/retire", "", bearer(other)),
+  expect_api_error(http_post(port, "/api/models/" + std::to_string(id) + "/retire", "", bearer(other)),
                403, "forbidden");
   const auto retired = http_post(port, "/api/models/" + std::to_string(id) + "/retire", "", bearer(token));
   ASSERT_EQ(retired.status, 200u) << retired.body;
@@ -246,15 +246,15 @@ TEST_F(ApiTest, ChallengeRunsOnTheWorkersAndItsReplayMatchesItsHash) {
   const auto token = register_account(port, "alice");
   const auto a = upload(port, token, xml("inchworm"), "inchworm").json()["id"].get<int>();
   const auto b = upload(port, token, xml("caterpillar"), "caterpillar").json()["id"].get<int>();
-  expect_error(http_post(port, "/api/bouts", nlohmann::json{{"left", a}, {"right", b}}.dump()), 401,
+  expect_api_error(http_post(port, "/api/bouts", nlohmann::json{{"left", a}, {"right", b}}.dump()), 401,
                "unauthorized");
-  expect_error(http_post(port, "/api/bouts", nlohmann::json{{"left", a}, {"right", 999}}.dump(),
+  expect_api_error(http_post(port, "/api/bouts", nlohmann::json{{"left", a}, {"right", 999}}.dump(),
                          bearer(token)),
                404, "not_found");
-  expect_error(http_post(port, "/api/bouts",
+  expect_api_error(http_post(port, "/api/bouts",
                          nlohmann::json{{"left", a}, {"right", b}, {"seconds", 0}}.dump(), bearer(token)),
                400, "bad_parameter");
-  expect_error(http_post(port, "/api/bouts",
+  expect_api_error(http_post(port, "/api/bouts",
                          nlohmann::json{{"left", a}, {"right", b}, {"ruleset", "judo"}}.dump(),
                          bearer(token)),
                400, "bad_parameter");
@@ -292,7 +292,7 @@ TEST_F(ApiTest, ChallengeRunsOnTheWorkersAndItsReplayMatchesItsHash) {
 
   const auto list = http_get(port, "/api/bouts?model=" + std::to_string(a)).json();
   ASSERT_EQ(list["bouts"].size(), 1u);
-  expect_error(http_get(port, "/api/bouts/999/replay"), 404, "not_found");
+  expect_api_error(http_get(port, "/api/bouts/999/replay"), 404, "not_found");
 }
 
 TEST_F(ApiTest, BoutListsPageByOffsetNewestFirst) {
@@ -344,7 +344,7 @@ TEST_F(ApiTest, ATamperedResultIsAnErrorNotADifferentReplay) {
     raw.exec("DROP TRIGGER bouts_finished_once");
     raw.exec("UPDATE bouts SET trajectory_hash = '0000000000000000' WHERE id = " + std::to_string(id));
   }
-  expect_error(http_get(port, "/api/bouts/" + std::to_string(id) + "/replay"), 500, "replay_mismatch");
+  expect_api_error(http_get(port, "/api/bouts/" + std::to_string(id) + "/replay"), 500, "replay_mismatch");
 }
 
 TEST_F(ApiTest, MetricsCountRequestsByRouteAndStatus) {
@@ -405,7 +405,7 @@ TEST_F(ApiTest, SlowAndOversizedHeadersAreCutOffWithoutHurtingOthers) {
   header_map big;
   big["X-Big"] = std::string(10000, 'a');
   const auto r = http_get(port, "/healthz", big);
-  expect_error(r, 431, "headers_too_large");
+  expect_api_error(r, 431, "headers_too_large");
 }
 
 TEST_F(ApiTest, TheWebRootServesThePageAndNothingElseOfTheFolder) {
@@ -439,9 +439,9 @@ TEST_F(ApiTest, TheWebRootServesThePageAndNothingElseOfTheFolder) {
   for (const char* hidden : {"/test/e2e.test.mjs", "/node_modules/ws/package.json", "/package.json",
                              "/js/missing.js"}) {
     SCOPED_TRACE(hidden);
-    expect_error(http_get(port, hidden), 404, "not_found");
+    expect_api_error(http_get(port, hidden), 404, "not_found");
   }
-  expect_error(http_get(port, "/js/../package.json"), 400, "bad_request");
+  expect_api_error(http_get(port, "/js/../package.json"), 400, "bad_request");
   connection keep(port);
   const auto head = keep.request("HEAD", "/css/app.css");
   EXPECT_EQ(head.status, 200u);

@@ -21,7 +21,7 @@ std::string xml_of(const std::string& name) { return read_text(project_model_pat
 
 soda::model model_of(const std::string& name) { return soda::load_model(xml_of(name)).value(); }
 
-void expect_error(const http_result& r, unsigned status, const std::string& code,
+void expect_editor_error(const http_result& r, unsigned status, const std::string& code,
                   const std::string& where = {}) {
   EXPECT_EQ(r.status, status) << r.body;
   const auto j = nlohmann::json::parse(r.body, nullptr, false);
@@ -129,9 +129,9 @@ TEST_F(EditorApiTest, ValidateGivesCountsHashAndDuplicateOrTheLoadersLocatedErro
   EXPECT_EQ(j["error"]["where"], expected.where);
   EXPECT_EQ(j["error"]["message"], expected.to_string());
 
-  expect_error(post_xml("/api/models/validate", ""), 400, "bad_parameter", "body");
-  expect_error(post_xml("/api/models/validate", "<model>\xff</model>"), 400, "bad_parameter", "body");
-  expect_error(post_xml("/api/models/validate", std::string((1 << 20) + 1, ' ')), 413, "payload_too_large");
+  expect_editor_error(post_xml("/api/models/validate", ""), 400, "bad_parameter", "body");
+  expect_editor_error(post_xml("/api/models/validate", "<model>\xff</model>"), 400, "bad_parameter", "body");
+  expect_editor_error(post_xml("/api/models/validate", std::string((1 << 20) + 1, ' ')), 413, "payload_too_large");
 }
 
 TEST_F(EditorApiTest, ValidateIsRateLimitedPerAddress) {
@@ -141,7 +141,7 @@ TEST_F(EditorApiTest, ValidateIsRateLimitedPerAddress) {
   EXPECT_EQ(post_xml("/api/models/validate", xml_of("inchworm")).status, 200u);
   EXPECT_EQ(post_xml("/api/models/validate", xml_of("inchworm")).status, 200u);
   const auto r = post_xml("/api/models/validate", xml_of("inchworm"));
-  expect_error(r, 429, "rate_limited");
+  expect_editor_error(r, 429, "rate_limited");
   EXPECT_FALSE(r.header("retry-after").empty());
 }
 
@@ -210,22 +210,22 @@ TEST_F(EditorApiTest, PreviewRefusesBadParametersUnknownModelsAndInvalidFiles) {
   const auto token = register_account(port, "pia");
   const int id = upload_id(token, xml_of("inchworm"));
   const auto good = xml_of("inchworm");
-  expect_error(post_xml("/api/preview?seconds=0", good), 400, "bad_parameter", "seconds");
-  expect_error(post_xml("/api/preview?seconds=21", good), 400, "bad_parameter", "seconds");
-  expect_error(post_xml("/api/preview?seconds=ten", good), 400, "bad_parameter", "seconds");
-  expect_error(post_xml("/api/preview?ruleset=judo", good), 400, "bad_parameter", "ruleset");
-  expect_error(post_xml("/api/preview?left=sideways", good), 400, "bad_parameter", "left");
-  expect_error(post_xml("/api/preview?model=" + std::to_string(id), good), 400, "bad_parameter", "body");
-  expect_error(post_xml("/api/preview", ""), 400, "bad_parameter", "body");
-  expect_error(post_xml("/api/preview?model=abc", ""), 400, "bad_parameter", "model");
-  expect_error(post_xml("/api/preview?model=999", ""), 404, "not_found", "model");
-  expect_error(post_xml("/api/preview?opponent=999", good), 404, "not_found", "opponent");
-  expect_error(post_xml("/api/preview", std::string((1 << 20) + 1, ' ')), 413, "payload_too_large");
+  expect_editor_error(post_xml("/api/preview?seconds=0", good), 400, "bad_parameter", "seconds");
+  expect_editor_error(post_xml("/api/preview?seconds=21", good), 400, "bad_parameter", "seconds");
+  expect_editor_error(post_xml("/api/preview?seconds=ten", good), 400, "bad_parameter", "seconds");
+  expect_editor_error(post_xml("/api/preview?ruleset=judo", good), 400, "bad_parameter", "ruleset");
+  expect_editor_error(post_xml("/api/preview?left=sideways", good), 400, "bad_parameter", "left");
+  expect_editor_error(post_xml("/api/preview?model=" + std::to_string(id), good), 400, "bad_parameter", "body");
+  expect_editor_error(post_xml("/api/preview", ""), 400, "bad_parameter", "body");
+  expect_editor_error(post_xml("/api/preview?model=abc", ""), 400, "bad_parameter", "model");
+  expect_editor_error(post_xml("/api/preview?model=999", ""), 404, "not_found", "model");
+  expect_editor_error(post_xml("/api/preview?opponent=999", good), 404, "not_found", "opponent");
+  expect_editor_error(post_xml("/api/preview", std::string((1 << 20) + 1, ' ')), 413, "payload_too_large");
   std::string broken = good;
   broken.replace(broken.find("refid=\"Mass#5\""), 14, "refid=\"Mass#999\"");
   const auto bad = post_xml("/api/preview", broken);
-  expect_error(bad, 422, "invalid_model", soda::load_model(broken).error().where);
-  expect_error(post_xml("/api/preview", good, bearer("sst_wrong")), 401, "unauthorized");
+  expect_editor_error(bad, 422, "invalid_model", soda::load_model(broken).error().where);
+  expect_editor_error(post_xml("/api/preview", good, bearer("sst_wrong")), 401, "unauthorized");
 }
 
 TEST_F(EditorApiTest, PreviewsAreLimitedPerAddressWithoutATokenAndPerAccountWithOne) {
@@ -237,7 +237,7 @@ TEST_F(EditorApiTest, PreviewsAreLimitedPerAddressWithoutATokenAndPerAccountWith
   EXPECT_EQ(post_xml("/api/preview?seconds=1", xml).status, 200u);
   EXPECT_EQ(post_xml("/api/preview?seconds=1", xml).status, 200u);
   const auto anonymous = post_xml("/api/preview?seconds=1", xml);
-  expect_error(anonymous, 429, "rate_limited");
+  expect_editor_error(anonymous, 429, "rate_limited");
   EXPECT_FALSE(anonymous.header("retry-after").empty());
   // The address is out of anonymous previews; an account has its own.
   const auto token = register_account(port, "quinn");
@@ -245,7 +245,7 @@ TEST_F(EditorApiTest, PreviewsAreLimitedPerAddressWithoutATokenAndPerAccountWith
     EXPECT_EQ(post_xml("/api/preview?seconds=1", xml, bearer(token)).status, 200u) << i;
   }
   const auto account = post_xml("/api/preview?seconds=1", xml, bearer(token));
-  expect_error(account, 429, "rate_limited");
+  expect_editor_error(account, 429, "rate_limited");
   EXPECT_NE(account.json()["error"]["message"].get<std::string>().find("account"), std::string::npos);
   EXPECT_FALSE(account.header("retry-after").empty());
   // Another account is not affected.
@@ -315,9 +315,9 @@ TEST_F(EditorApiTest, UploadRecordsItsParentAndTheModelShowsItsFamily) {
   EXPECT_EQ(grandchild, c["family"]["children"][0]["id"]);
 
   auto h = bearer(token);
-  expect_error(http_post(port, "/api/models?parent=abc", xml_of("jelly_blob"), h), 400, "bad_parameter",
+  expect_editor_error(http_post(port, "/api/models?parent=abc", xml_of("jelly_blob"), h), 400, "bad_parameter",
                "parent");
-  expect_error(http_post(port, "/api/models?parent=999", xml_of("jelly_blob"), h), 404, "not_found",
+  expect_editor_error(http_post(port, "/api/models?parent=999", xml_of("jelly_blob"), h), 404, "not_found",
                "parent");
 }
 
@@ -354,7 +354,7 @@ TEST_F(EditorApiTest, LadderSearchFiltersByNameOrOwnerIgnoringCase) {
   EXPECT_EQ(q["total"], 3);
   EXPECT_EQ(q["ladder"].size(), 1u);
   EXPECT_EQ(http_get(port, "/api/ladder?q=nobody").json()["total"], 0);
-  expect_error(http_get(port, "/api/ladder?q=" + std::string(65, 'x')), 400, "bad_parameter", "q");
+  expect_editor_error(http_get(port, "/api/ladder?q=" + std::string(65, 'x')), 400, "bad_parameter", "q");
 }
 
 // ---- POST /api/evaluate
@@ -415,35 +415,35 @@ TEST_F(EditorApiTest, EvaluateRefusesWhatItCannotPlayAndIsLimitedPerAccount) {
     return http_post(port, "/api/evaluate", body.dump(), headers);
   };
   const nlohmann::json ok{{"candidates", {good}}, {"opponents", {a}}, {"seconds", 1}};
-  expect_error(post(ok, {}), 401, "unauthorized");
-  expect_error(http_post(port, "/api/evaluate", "not json", h), 400, "bad_request");
-  expect_error(post({{"candidates", nlohmann::json::array()}, {"opponents", {a}}}, h), 400, "bad_parameter",
+  expect_editor_error(post(ok, {}), 401, "unauthorized");
+  expect_editor_error(http_post(port, "/api/evaluate", "not json", h), 400, "bad_request");
+  expect_editor_error(post({{"candidates", nlohmann::json::array()}, {"opponents", {a}}}, h), 400, "bad_parameter",
                "candidates");
-  expect_error(post({{"candidates", std::vector<std::string>(17, good)}, {"opponents", {a}}}, h), 400,
+  expect_editor_error(post({{"candidates", std::vector<std::string>(17, good)}, {"opponents", {a}}}, h), 400,
                "bad_parameter", "candidates");
-  expect_error(post({{"candidates", {good, 5}}, {"opponents", {a}}}, h), 400, "bad_parameter",
+  expect_editor_error(post({{"candidates", {good, 5}}, {"opponents", {a}}}, h), 400, "bad_parameter",
                "candidates[1]");
-  expect_error(post({{"candidates", {good}}, {"opponents", std::vector<int>(17, a)}}, h), 400,
+  expect_editor_error(post({{"candidates", {good}}, {"opponents", std::vector<int>(17, a)}}, h), 400,
                "bad_parameter", "opponents");
-  expect_error(post({{"candidates", {good}}, {"opponents", {a, "x"}}}, h), 400, "bad_parameter", "opponents[1]");
-  expect_error(post({{"candidates", {good}}, {"opponents", {a}}, {"seconds", 61}}, h), 400, "bad_parameter",
+  expect_editor_error(post({{"candidates", {good}}, {"opponents", {a, "x"}}}, h), 400, "bad_parameter", "opponents[1]");
+  expect_editor_error(post({{"candidates", {good}}, {"opponents", {a}}, {"seconds", 61}}, h), 400, "bad_parameter",
                "seconds");
-  expect_error(post({{"candidates", {good}}, {"opponents", {a}}, {"ruleset", "judo"}}, h), 400,
+  expect_editor_error(post({{"candidates", {good}}, {"opponents", {a}}, {"ruleset", "judo"}}, h), 400,
                "bad_parameter", "ruleset");
-  expect_error(post({{"candidates", {good}}, {"opponents", {a, 999}}}, h), 404, "not_found", "opponents[1]");
+  expect_editor_error(post({{"candidates", {good}}, {"opponents", {a, 999}}}, h), 404, "not_found", "opponents[1]");
   std::string broken = good;
   broken.replace(broken.find("refid=\"Mass#1\""), 14, "refid=\"Mass#999\"");
   const auto where = soda::load_model(broken).error().where;
-  expect_error(post({{"candidates", {good, broken}}, {"opponents", {a}}}, h), 422, "invalid_model",
+  expect_editor_error(post({{"candidates", {good, broken}}, {"opponents", {a}}}, h), 422, "invalid_model",
                "candidates[1]: " + where);
   // Only evaluations that are played count against the account's budget.
   EXPECT_EQ(post(ok, h).status, 200u);
   EXPECT_EQ(post(ok, h).status, 200u);
   const auto over = post(ok, h);
-  expect_error(over, 429, "rate_limited");
+  expect_editor_error(over, 429, "rate_limited");
   EXPECT_FALSE(over.header("retry-after").empty());
   // A body past the server's limit is refused before it is read.
-  expect_error(http_post(port, "/api/evaluate", std::string((1 << 20) + 1, ' '), h), 413,
+  expect_editor_error(http_post(port, "/api/evaluate", std::string((1 << 20) + 1, ' '), h), 413,
                "payload_too_large");
 }
 
@@ -457,7 +457,7 @@ TEST_F(EditorApiTest, AnEvaluationWithNoRoomInItsQueueIsBusy) {
                            nlohmann::json{{"candidates", {xml_of("pocket_tripod")}}, {"opponents", {a}}, {"seconds", 1}}
                                .dump(),
                            bearer(token));
-  expect_error(r, 503, "busy");
+  expect_editor_error(r, 503, "busy");
   EXPECT_FALSE(r.header("retry-after").empty());
 }
 

@@ -68,7 +68,7 @@ struct HostileInputTest : ::testing::Test {
 
 // A JSON error with this status and code, `where` if given, and a body that is
 // valid UTF-8 with no raw byte of what was sent.
-void expect_refusal(const http_result& r, unsigned status, const std::string& code,
+void expect_hostile_refusal(const http_result& r, unsigned status, const std::string& code,
                     const std::string& where = {}) {
   EXPECT_EQ(r.status, status) << soda::escape_utf8(r.body);
   EXPECT_TRUE(soda::valid_utf8(r.body)) << soda::escape_utf8(r.body);
@@ -82,7 +82,7 @@ void expect_refusal(const http_result& r, unsigned status, const std::string& co
 
 // A league start the API takes: a day from now, ISO 8601 UTC.
 // The same creature with one mass moved: a new model.
-std::string variant(const std::string& xml, double dy) {
+std::string nudged_variant(const std::string& xml, double dy) {
   auto m = soda::load_model(xml).value();
   m.masses.at(0).y += dy;
   return soda::export_model(m);
@@ -95,23 +95,23 @@ std::string message_of(const http_result& r) {
 TEST_F(HostileInputTest, QueryValuesThatAreNotUtf8AreRefusedNotEchoed) {
   // The attacker's request: this aborted the process.
   const auto r = http_get(port, "/api/models?owner=%ff");
-  expect_refusal(r, 400, "bad_parameter", "owner");
+  expect_hostile_refusal(r, 400, "bad_parameter", "owner");
   EXPECT_NE(message_of(r).find("not valid UTF-8 (byte 0xff at offset 0)"), std::string::npos) << r.body;
   for (const auto* value : {"%c0%af", "%ed%a0%80", "%f4%90%80%80", "caf%e9", "%80", "%e2%82"}) {
-    expect_refusal(http_get(port, "/api/models?owner="s + value), 400, "bad_parameter", "owner");
-    expect_refusal(http_get(port, "/api/leagues?status="s + value), 400, "bad_parameter", "status");
-    expect_refusal(http_get(port, "/api/ladder?offset="s + value), 400, "bad_parameter", "offset");
+    expect_hostile_refusal(http_get(port, "/api/models?owner="s + value), 400, "bad_parameter", "owner");
+    expect_hostile_refusal(http_get(port, "/api/leagues?status="s + value), 400, "bad_parameter", "status");
+    expect_hostile_refusal(http_get(port, "/api/ladder?offset="s + value), 400, "bad_parameter", "offset");
   }
   // NUL is a character: no such account, quoted as JSON escapes it.
-  expect_refusal(http_get(port, "/api/models?owner=a%00b"), 404, "not_found", "owner");
+  expect_hostile_refusal(http_get(port, "/api/models?owner=a%00b"), 404, "not_found", "owner");
   expect_intact();
 }
 
 TEST_F(HostileInputTest, QueryKeysThatAreNotUtf8AreRefusedEscaped) {
   const auto r = http_get(port, "/api/models?%ff%fe=1");
-  expect_refusal(r, 400, "bad_parameter", "\\xff\\xfe");
+  expect_hostile_refusal(r, 400, "bad_parameter", "\\xff\\xfe");
   EXPECT_NE(message_of(r).find("'\\xff\\xfe' is not valid UTF-8"), std::string::npos) << r.body;
-  expect_refusal(http_get(port, "/api/bouts?%c0%80"), 400, "bad_parameter");
+  expect_hostile_refusal(http_get(port, "/api/bouts?%c0%80"), 400, "bad_parameter");
   expect_intact();
 }
 
@@ -120,7 +120,7 @@ TEST_F(HostileInputTest, RawBytesInThePathAreRefused) {
                            "/api/nothing/\x80"s, "/\xfe"s, "/api/models?owner=\xff"s}) {
     const auto r = http_get(port, path);
     // Beast may refuse some bytes itself (400 bad_request); either way JSON.
-    expect_refusal(r, 400, "bad_request");
+    expect_hostile_refusal(r, 400, "bad_request");
   }
   const auto r = http_get(port, "/api/bouts/\xff");
   EXPECT_NE(message_of(r).find("the request target is not valid UTF-8 (byte 0xff at offset 11)"),
@@ -128,7 +128,7 @@ TEST_F(HostileInputTest, RawBytesInThePathAreRefused) {
       << r.body;
   // Escapes in a path stay escapes: quoted back as sent, plain ASCII.
   const auto e = http_get(port, "/api/bouts/%ff");
-  expect_refusal(e, 404, "not_found");
+  expect_hostile_refusal(e, 404, "not_found");
   EXPECT_EQ(message_of(e), "there is no bout %ff");
   expect_intact();
 }
@@ -138,33 +138,33 @@ TEST_F(HostileInputTest, WebSocketUpgradesWithBadTargetsAreRefused) {
   const header_map upgrade{{"Connection", "Upgrade"}, {"Upgrade", "websocket"},
                            {"Sec-WebSocket-Version", "13"},
                            {"Sec-WebSocket-Key", "dGhlIHNhbXBsZSBub25jZQ=="}};
-  expect_refusal(c.request("GET", "/api/bouts/\xff/live", {}, upgrade), 400, "bad_request", "target");
+  expect_hostile_refusal(c.request("GET", "/api/bouts/\xff/live", {}, upgrade), 400, "bad_request", "target");
   connection d(port);
-  expect_refusal(d.request("GET", "/api/\xff", {}, upgrade), 400, "bad_request", "target");
+  expect_hostile_refusal(d.request("GET", "/api/\xff", {}, upgrade), 400, "bad_request", "target");
   connection e(port);
-  expect_refusal(e.request("GET", "/api/bouts/1/live?speed=%ff", {}, upgrade), 404, "not_found");
+  expect_hostile_refusal(e.request("GET", "/api/bouts/1/live?speed=%ff", {}, upgrade), 404, "not_found");
   expect_intact();
 }
 
 TEST_F(HostileInputTest, JsonBodiesThatAreNotUtf8AreRefused) {
   const auto r = http_post(port, "/api/accounts", "{\"name\":\"\xff\"}");
-  expect_refusal(r, 400, "bad_request", "body");
+  expect_hostile_refusal(r, 400, "bad_request", "body");
   EXPECT_NE(message_of(r).find("the body is not valid UTF-8 (byte 0xff at offset 9)"), std::string::npos)
       << r.body;
   for (const auto& body : {"{\"name\":\"\xc0\xaf\"}"s, "{\"name\":\"\xed\xa0\x80\"}"s,
                            "{\"\xfe\":1}"s, "\xef\xbb\xbf\xff"s}) {
-    expect_refusal(http_post(port, "/api/accounts", body), 400, "bad_request", "body");
+    expect_hostile_refusal(http_post(port, "/api/accounts", body), 400, "bad_request", "body");
   }
   // Escaped surrogates are not JSON text nlohmann accepts; \u0000 is a control character.
-  expect_refusal(http_post(port, "/api/accounts", R"({"name":"\ud800"})"), 400, "bad_request", "body");
-  expect_refusal(http_post(port, "/api/accounts", R"({"name":"a\u0000b"})"), 400, "bad_name", "name");
+  expect_hostile_refusal(http_post(port, "/api/accounts", R"({"name":"\ud800"})"), 400, "bad_request", "body");
+  expect_hostile_refusal(http_post(port, "/api/accounts", R"({"name":"a\u0000b"})"), 400, "bad_name", "name");
   const auto auth = bearer(token);
-  expect_refusal(http_post(port, "/api/bouts", "{\"left\":1,\"right\":1,\"ruleset\":\"\xff\"}", auth),
+  expect_hostile_refusal(http_post(port, "/api/bouts", "{\"left\":1,\"right\":1,\"ruleset\":\"\xff\"}", auth),
                  400, "bad_request", "body");
-  expect_refusal(http_post(port, "/api/leagues", "{\"name\":\"fr\xe9\"}", auth), 400, "bad_request", "body");
-  expect_refusal(http_post(port, "/api/leagues", R"({"name":"a\u0001b","start_at":")" + tomorrow() + R"("})", auth),
+  expect_hostile_refusal(http_post(port, "/api/leagues", "{\"name\":\"fr\xe9\"}", auth), 400, "bad_request", "body");
+  expect_hostile_refusal(http_post(port, "/api/leagues", R"({"name":"a\u0001b","start_at":")" + tomorrow() + R"("})", auth),
                  400, "bad_parameter", "name");
-  expect_refusal(http_post(port, "/api/leagues/1/entries", "{\"model_id\":\"\x80\"}", auth), 404,
+  expect_hostile_refusal(http_post(port, "/api/leagues/1/entries", "{\"model_id\":\"\x80\"}", auth), 404,
                  "not_found");
   expect_intact();
 }
@@ -180,23 +180,23 @@ TEST_F(HostileInputTest, ModelXmlThatIsNotUtf8IsRefusedWithItsLine) {
   };
   for (const auto& name : {"caf\xe9"s, "\xc0\xaf"s, "\xed\xa0\x80"s, "\xff\xfe"s}) {
     const auto r = upload(port, token, with_name(name));
-    expect_refusal(r, 422, "invalid_model");
+    expect_hostile_refusal(r, 422, "invalid_model");
     EXPECT_NE(message_of(r).find("is not valid UTF-8"), std::string::npos) << soda::escape_utf8(r.body);
     EXPECT_EQ(nlohmann::json::parse(r.body)["error"]["where"].get<std::string>().rfind("line ", 0), 0u);
   }
   // Character references the parser would turn into bytes that are not UTF-8.
   const auto ref = upload(port, token, with_name("&#xD800;"));
-  expect_refusal(ref, 422, "invalid_model");
+  expect_hostile_refusal(ref, 422, "invalid_model");
   EXPECT_NE(message_of(ref).find("the name is not valid UTF-8"), std::string::npos) << ref.body;
   auto bad_id = stored_xml;
   bad_id.replace(bad_id.find("id=\"Mass#1\""), 11, "id=\"Mass#1&#xDFFF;\"");
   const auto id = upload(port, token, bad_id);
-  expect_refusal(id, 422, "invalid_model");
+  expect_hostile_refusal(id, 422, "invalid_model");
   EXPECT_NE(message_of(id).find("the object's id is not valid UTF-8"), std::string::npos) << id.body;
   // A name given in the query is checked like one in the file.
-  expect_refusal(upload(port, token, with_name("other"), "%ff"), 400, "bad_parameter", "name");
+  expect_hostile_refusal(upload(port, token, with_name("other"), "%ff"), 400, "bad_parameter", "name");
   // A name in another script is fine, and comes back as it went in.
-  const auto ok = upload(port, token, with_name("\xe7\x9b\xb8\xe6\x92\xb2", variant(stored_xml, 0.75)));
+  const auto ok = upload(port, token, with_name("\xe7\x9b\xb8\xe6\x92\xb2", nudged_variant(stored_xml, 0.75)));
   ASSERT_EQ(ok.status, 201u) << ok.body;
   EXPECT_EQ(ok.json()["name"], "\xe7\x9b\xb8\xe6\x92\xb2");
   expect_intact(2);
@@ -214,7 +214,7 @@ TEST_F(HostileInputTest, AuthorizationHeadersOfAnyBytesAreJustWrongTokens) {
 
 TEST_F(HostileInputTest, IntegersBeyondTheirRangeAreRefusedNeverTruncated) {
   const auto auth = bearer(token);
-  const auto other = upload(port, token, variant(stored_xml, 0.5));
+  const auto other = upload(port, token, nudged_variant(stored_xml, 0.5));
   ASSERT_EQ(other.status, 201u) << other.body;
   const auto id2 = std::to_string(other.json()["id"].get<long long>());
   const auto id1 = std::to_string(stored_id);
@@ -224,22 +224,22 @@ TEST_F(HostileInputTest, IntegersBeyondTheirRangeAreRefusedNeverTruncated) {
   // 2^32 + 1 was stored as 1 by get<int>().
   for (const auto* s : {"4294967297", "2147483648", "-1", "0", "601", "18446744073709551615",
                         "9223372036854775808", "1e300", "1.5", "10.0", "1e2", "\"10\"", "true", "null"}) {
-    expect_refusal(bout(",\"seconds\":"s + s), 400, "bad_parameter", "seconds");
+    expect_hostile_refusal(bout(",\"seconds\":"s + s), 400, "bad_parameter", "seconds");
   }
-  expect_refusal(bout(",\"seconds\":1e400"), 400, "bad_request", "body");  // not JSON nlohmann reads
+  expect_hostile_refusal(bout(",\"seconds\":1e400"), 400, "bad_request", "body");  // not JSON nlohmann reads
   for (const auto* id : {"18446744073709551617", "18446744073709551615", "9223372036854775808",
                          "-9223372036854775808", "0", "1.0", "1e3"}) {
-    expect_refusal(http_post(port, "/api/bouts", "{\"left\":"s + id + ",\"right\":" + id2 + "}", auth),
+    expect_hostile_refusal(http_post(port, "/api/bouts", "{\"left\":"s + id + ",\"right\":" + id2 + "}", auth),
                    400, "bad_parameter", "left");
   }
   // The largest id is a valid id, just not one that exists.
-  expect_refusal(http_post(port, "/api/bouts", "{\"left\":9223372036854775807,\"right\":" + id2 + "}", auth),
+  expect_hostile_refusal(http_post(port, "/api/bouts", "{\"left\":9223372036854775807,\"right\":" + id2 + "}", auth),
                  404, "not_found", "left");
   const std::string league =
       R"({"name":"big","start_at":")" + tomorrow() + R"(","round_interval":3600)";
   for (const auto* field : {"seconds", "max_entries", "round_interval"}) {
     for (const auto* v : {"4294967297", "18446744073709551616", "-4294967295", "2.0"}) {
-      expect_refusal(http_post(port, "/api/leagues", league + ",\"" + field + "\":" + v + "}", auth), 400,
+      expect_hostile_refusal(http_post(port, "/api/leagues", league + ",\"" + field + "\":" + v + "}", auth), 400,
                      "bad_parameter", field);
     }
   }
@@ -247,28 +247,28 @@ TEST_F(HostileInputTest, IntegersBeyondTheirRangeAreRefusedNeverTruncated) {
   for (const auto* year : {"2263", "2347", "9999"}) {
     const auto far = http_post(port, "/api/leagues",
                                R"({"name":"far","start_at":")" + std::string(year) + R"(-01-01T18:00:00Z"})", auth);
-    expect_refusal(far, 400, "bad_parameter", "start_at");
+    expect_hostile_refusal(far, 400, "bad_parameter", "start_at");
     EXPECT_EQ(message_of(far), "start_at is more than a year ahead");
   }
-  expect_refusal(http_post(port, "/api/leagues/1/entries", R"({"model_id":4294967297})", auth), 404,
+  expect_hostile_refusal(http_post(port, "/api/leagues/1/entries", R"({"model_id":4294967297})", auth), 404,
                  "not_found");
   const auto created = http_post(port, "/api/leagues", league + "}", auth);
   ASSERT_EQ(created.status, 201u) << created.body;
   const auto lid = std::to_string(created.json()["id"].get<long long>());
   for (const auto* v : {"18446744073709551615", "9223372036854775808", "1.0", "-1", "0"}) {
-    expect_refusal(http_post(port, "/api/leagues/" + lid + "/entries", "{\"model_id\":"s + v + "}", auth),
+    expect_hostile_refusal(http_post(port, "/api/leagues/" + lid + "/entries", "{\"model_id\":"s + v + "}", auth),
                    400, "bad_parameter", "model_id");
   }
   // 2^32 + 1 is a model id that does not exist, not model 1.
   const auto big = http_post(port, "/api/leagues/" + lid + "/entries", R"({"model_id":4294967297})", auth);
-  expect_refusal(big, 404, "not_found", "model_id");
+  expect_hostile_refusal(big, 404, "not_found", "model_id");
   EXPECT_EQ(message_of(big), "there is no model 4294967297");
   // Paging: offsets up to 10^6, and nothing that overflows offset + limit.
   for (const auto* path : {"/api/ladder", "/api/models", "/api/leagues"}) {
     for (const auto* q : {"?offset=2147483647", "?offset=1000001", "?offset=4294967296",
                           "?offset=99999999999999999999", "?offset=-1", "?limit=2147483647",
                           "?limit=0", "?offset=1e3"}) {
-      expect_refusal(http_get(port, path + std::string(q)), 400, "bad_parameter");
+      expect_hostile_refusal(http_get(port, path + std::string(q)), 400, "bad_parameter");
     }
     const auto last = http_get(port, path + std::string("?offset=1000000&limit=200"));
     EXPECT_EQ(last.status, 200u) << last.body;
@@ -290,12 +290,12 @@ TEST_F(HostileInputTest, ALockedDatabaseIsA503NotAnAbort) {
   const auto started = std::chrono::steady_clock::now();
   const auto r = http_post(port, "/api/accounts", R"({"name":"bob"})");
   const std::chrono::duration<double> waited = std::chrono::steady_clock::now() - started;
-  expect_refusal(r, 503, "busy");
+  expect_hostile_refusal(r, 503, "busy");
   EXPECT_EQ(r.header("retry-after"), "1");
   // The server's busy timeout ran out first: it waited, and did not give up at once.
   EXPECT_GE(waited, busy_timeout * 0.8);
-  const auto up = upload(port, token, variant(stored_xml, 0.5));
-  expect_refusal(up, 503, "busy");
+  const auto up = upload(port, token, nudged_variant(stored_xml, 0.5));
+  expect_hostile_refusal(up, 503, "busy");
   holder.exec("ROLLBACK");
   // The process went on, and the write goes through once the lock is gone.
   EXPECT_EQ(http_post(port, "/api/accounts", R"({"name":"bob"})").status, 201u);

@@ -207,7 +207,7 @@ struct ImportTest : ::testing::Test {
 };
 
 // Never throws, so the checks after it (the connection counts) always run.
-void expect_refusal(const http_result& r, unsigned status, const std::string& code, const std::string& words) {
+void expect_import_refusal(const http_result& r, unsigned status, const std::string& code, const std::string& words) {
   EXPECT_EQ(r.status, status) << r.body;
   const auto j = nlohmann::json::parse(r.body, nullptr, false);
   const auto error = j.is_object() && j.contains("error") && j["error"].is_object() ? j["error"] : nlohmann::json::object();
@@ -225,43 +225,43 @@ TEST_F(ImportTest, AGoodModelIsStoredAsAnUploadWouldBe) {
 
   // The same checks as an upload: the same creature again is a duplicate,
   // whichever way it comes.
-  expect_refusal(import_url(host.url("/good.xml")), 409, "duplicate_model", "already on the server");
-  expect_refusal(upload(server->port(), token, good_xml), 409, "duplicate_model", "already on the server");
-  expect_refusal(import_url(host.url("/not-a-model.xml")), 422, "invalid_model", "");
+  expect_import_refusal(import_url(host.url("/good.xml")), 409, "duplicate_model", "already on the server");
+  expect_import_refusal(upload(server->port(), token, good_xml), 409, "duplicate_model", "already on the server");
+  expect_import_refusal(import_url(host.url("/not-a-model.xml")), 422, "invalid_model", "");
   EXPECT_EQ(import_url(host.url("/not-a-model.xml")).json()["error"]["where"], "line 1")
       << "the loader's own location";
 }
 
 TEST_F(ImportTest, EachRefusalHasItsOwnStatusAndMessage) {
-  expect_refusal(import_url(host.url("/page.html")), 415, "import_not_xml", "HTML page");
-  expect_refusal(import_url(host.url("/big.xml")), 413, "import_too_large", "larger than the limit of 1048576 bytes");
+  expect_import_refusal(import_url(host.url("/page.html")), 415, "import_not_xml", "HTML page");
+  expect_import_refusal(import_url(host.url("/big.xml")), 413, "import_too_large", "larger than the limit of 1048576 bytes");
   const auto started = std::chrono::steady_clock::now();
-  expect_refusal(import_url(host.url("/slow.xml")), 424, "import_timeout", "took longer than the limit of 1.5 s");
+  expect_import_refusal(import_url(host.url("/slow.xml")), 424, "import_timeout", "took longer than the limit of 1.5 s");
   EXPECT_LT(std::chrono::steady_clock::now() - started, import_timeout + 2s);
   const auto away = import_url(host.url("/away"));
-  expect_refusal(away, 403, "import_host_not_allowed", "goes to the host 127.0.0.2, which is not one");
+  expect_import_refusal(away, 403, "import_host_not_allowed", "goes to the host 127.0.0.2, which is not one");
   EXPECT_EQ(away.json()["error"]["where"], "redirect 1");
-  expect_refusal(import_url(host.url("/loop")), 422, "import_too_many_redirects", "redirects more than 3 times");
+  expect_import_refusal(import_url(host.url("/loop")), 422, "import_too_many_redirects", "redirects more than 3 times");
   EXPECT_EQ(host.requests_for("/loop"), 4) << "the first request and three redirects, no more";
-  expect_refusal(import_url(host.url("/missing.xml")), 424, "import_upstream_status", "answered 404");
-  expect_refusal(import_url("ftp://127.0.0.1/good.xml"), 400, "import_bad_url", "not http:// or https://");
-  expect_refusal(import_url("https://user:pw@127.0.0.1/x.xml"), 400, "import_bad_url", "user name or password");
+  expect_import_refusal(import_url(host.url("/missing.xml")), 424, "import_upstream_status", "answered 404");
+  expect_import_refusal(import_url("ftp://127.0.0.1/good.xml"), 400, "import_bad_url", "not http:// or https://");
+  expect_import_refusal(import_url("https://user:pw@127.0.0.1/x.xml"), 400, "import_bad_url", "user name or password");
   // TLS to a host that speaks plain HTTP: the handshake runs, and fails.
-  expect_refusal(import_url("https://127.0.0.1:" + std::to_string(host.port()) + "/good.xml"), 424,
+  expect_import_refusal(import_url("https://127.0.0.1:" + std::to_string(host.port()) + "/good.xml"), 424,
                  "import_tls_failed", "TLS handshake with 127.0.0.1 failed");
   expect_untouched();
 }
 
 TEST_F(ImportTest, AddressesOutsideTheAllowlistAreNeverContacted) {
   // Not on --import-hosts at all, directly or by a redirect.
-  expect_refusal(import_url("http://127.0.0.2:" + std::to_string(elsewhere.port()) + "/m.xml"), 403,
+  expect_import_refusal(import_url("http://127.0.0.2:" + std::to_string(elsewhere.port()) + "/m.xml"), 403,
                  "import_host_not_allowed", "the host 127.0.0.2 is not one");
-  expect_refusal(import_url(host.url("/away")), 403, "import_host_not_allowed", "127.0.0.2");
+  expect_import_refusal(import_url(host.url("/away")), 403, "import_host_not_allowed", "127.0.0.2");
   // On the list, but its name resolves to loopback and it is not on the
   // private list: refused before any connection, directly or by a redirect.
   const auto direct = import_url("http://localhost:" + std::to_string(forbidden_local.port()) + "/m.xml");
-  expect_refusal(direct, 403, "import_address_forbidden", "(loopback); imports go to public addresses only");
-  expect_refusal(import_url(host.url("/to-localhost")), 403, "import_address_forbidden", "loopback");
+  expect_import_refusal(direct, 403, "import_address_forbidden", "(loopback); imports go to public addresses only");
+  expect_import_refusal(import_url(host.url("/to-localhost")), 403, "import_address_forbidden", "loopback");
   expect_untouched();
 }
 
@@ -275,10 +275,10 @@ TEST_F(ImportTest, AUserModelReferenceGoesThroughTheTemplate) {
   const auto r = import({{"ref", "alice/walker"}});
   ASSERT_EQ(r.status, 201u) << r.body;
   EXPECT_EQ(host.requests_for("/models/alice/walker.xml"), 1);
-  expect_refusal(import({{"ref", "alice/../../etc"}}), 400, "import_bad_ref", "is not user/model");
-  expect_refusal(import({{"ref", "alice"}}), 400, "import_bad_ref", "is not user/model");
-  expect_refusal(import({{"ref", "a/b"}, {"url", host.url("/good.xml")}}), 400, "bad_parameter", "exactly one");
-  expect_refusal(import({{"url", 7}}), 400, "bad_parameter", "url must be a string");
+  expect_import_refusal(import({{"ref", "alice/../../etc"}}), 400, "import_bad_ref", "is not user/model");
+  expect_import_refusal(import({{"ref", "alice"}}), 400, "import_bad_ref", "is not user/model");
+  expect_import_refusal(import({{"ref", "a/b"}, {"url", host.url("/good.xml")}}), 400, "bad_parameter", "exactly one");
+  expect_import_refusal(import({{"url", 7}}), 400, "bad_parameter", "url must be a string");
 }
 
 TEST_F(ImportTest, TheTokenIsRequired) {
@@ -293,7 +293,7 @@ TEST_F(ImportTest, AtMostTheConfiguredNumberOfImportsAtOnce) {
   std::vector<http_result> slow_results(2);
   for (int i = 0; i < 2; ++i) slow.emplace_back([&, i] { slow_results[i] = import_url(host.url("/slow.xml")); });
   ASSERT_TRUE(wait_for([&] { return host.requests_for("/slow.xml") == 2; }, 5));
-  expect_refusal(import_url(host.url("/good.xml")), 503, "import_busy", "2 imports are already under way");
+  expect_import_refusal(import_url(host.url("/good.xml")), 503, "import_busy", "2 imports are already under way");
   for (auto& t : slow) t.join();
   for (const auto& r : slow_results) EXPECT_EQ(r.status, 424u) << r.body;
   // The places are given back.
@@ -305,7 +305,7 @@ struct ImportOffTest : ImportTest {
 };
 
 TEST_F(ImportOffTest, WithoutHostsTheFeatureIsOff) {
-  expect_refusal(import_url(host.url("/good.xml")), 403, "import_disabled", "does not import models by URL");
+  expect_import_refusal(import_url(host.url("/good.xml")), 403, "import_disabled", "does not import models by URL");
   EXPECT_EQ(host.connections(), 0);
 }
 

@@ -54,7 +54,7 @@ struct LeagueTest : ::testing::Test {
   bool status_is(std::int64_t id, const std::string& s) { return league(id)["status"] == s; }
 };
 
-void expect_error(const http_result& r, unsigned status, const std::string& code,
+void expect_league_error(const http_result& r, unsigned status, const std::string& code,
                   const std::string& where = {}) {
   EXPECT_EQ(r.status, status) << r.body;
   const auto j = json::parse(r.body, nullptr, false);
@@ -84,17 +84,17 @@ TEST_F(LeagueTest, ASeasonOfSixRunsToCompletionWithTheRightFixturesAndStandings)
   EXPECT_EQ(c.header("location"), "/api/leagues/" + std::to_string(id));
   EXPECT_EQ(c.json()["status"], "open");
 
-  expect_error(enter(bob, id, ids[0]), 403, "forbidden", "model_id");
+  expect_league_error(enter(bob, id, ids[0]), 403, "forbidden", "model_id");
   for (auto m : ids) ASSERT_EQ(enter(alice, id, m).status, 201u);
-  expect_error(enter(alice, id, ids[0]), 409, "already_entered", "model_id");
-  expect_error(enter(bob, id, bobs), 409, "league_full");
-  expect_error(enter(alice, id, 999), 404, "not_found", "model_id");
-  expect_error(enter(alice, 999, ids[0]), 404, "not_found");
-  expect_error(http_post(port, "/api/leagues/1/entries", R"({"model_id":1})"), 401, "unauthorized");
+  expect_league_error(enter(alice, id, ids[0]), 409, "already_entered", "model_id");
+  expect_league_error(enter(bob, id, bobs), 409, "league_full");
+  expect_league_error(enter(alice, id, 999), 404, "not_found", "model_id");
+  expect_league_error(enter(alice, 999, ids[0]), 404, "not_found");
+  expect_league_error(http_post(port, "/api/leagues/1/entries", R"({"model_id":1})"), 401, "unauthorized");
 
   ASSERT_TRUE(wait_for([&] { return !status_is(id, "open"); }, 30));
   const auto late = model(alice, "crab_scuttler");
-  expect_error(enter(alice, id, late), 409, "league_started");
+  expect_league_error(enter(alice, id, late), 409, "league_started");
 
   ASSERT_TRUE(wait_for([&] { return status_is(id, "done"); }, 300)) << league(id).dump(2);
   const auto l = league(id);
@@ -181,22 +181,22 @@ TEST_F(LeagueTest, BadInputIsA400NamingTheField) {
     b[key] = std::move(value);
     return b;
   };
-  expect_error(create(alice, with("name", "")), 400, "bad_parameter", "name");
-  expect_error(create(alice, with("name", std::string(65, 'x'))), 400, "bad_parameter", "name");
-  expect_error(create(alice, with("start_at", "tomorrow")), 400, "bad_parameter", "start_at");
-  expect_error(create(alice, with("start_at", "2020-01-01T00:00:00Z")), 400, "bad_parameter", "start_at");
-  expect_error(create(alice, with("round_interval", 0)), 400, "bad_parameter", "round_interval");
-  expect_error(create(alice, with("seconds", 301)), 400, "bad_parameter", "seconds");
-  expect_error(create(alice, with("max_entries", 1)), 400, "bad_parameter", "max_entries");
-  expect_error(create(alice, with("max_entries", 65)), 400, "bad_parameter", "max_entries");
-  expect_error(create(alice, with("recurrence", "monthly")), 400, "bad_parameter", "recurrence");
-  expect_error(create(alice, with("ruleset", "judo")), 400, "bad_parameter", "ruleset");
-  expect_error(http_post(port, "/api/leagues", good.dump()), 401, "unauthorized");
-  expect_error(http_get(port, "/api/leagues?status=soon"), 400, "bad_parameter", "status");
-  expect_error(http_get(port, "/api/leagues/77"), 404, "not_found");
+  expect_league_error(create(alice, with("name", "")), 400, "bad_parameter", "name");
+  expect_league_error(create(alice, with("name", std::string(65, 'x'))), 400, "bad_parameter", "name");
+  expect_league_error(create(alice, with("start_at", "tomorrow")), 400, "bad_parameter", "start_at");
+  expect_league_error(create(alice, with("start_at", "2020-01-01T00:00:00Z")), 400, "bad_parameter", "start_at");
+  expect_league_error(create(alice, with("round_interval", 0)), 400, "bad_parameter", "round_interval");
+  expect_league_error(create(alice, with("seconds", 301)), 400, "bad_parameter", "seconds");
+  expect_league_error(create(alice, with("max_entries", 1)), 400, "bad_parameter", "max_entries");
+  expect_league_error(create(alice, with("max_entries", 65)), 400, "bad_parameter", "max_entries");
+  expect_league_error(create(alice, with("recurrence", "monthly")), 400, "bad_parameter", "recurrence");
+  expect_league_error(create(alice, with("ruleset", "judo")), 400, "bad_parameter", "ruleset");
+  expect_league_error(http_post(port, "/api/leagues", good.dump()), 401, "unauthorized");
+  expect_league_error(http_get(port, "/api/leagues?status=soon"), 400, "bad_parameter", "status");
+  expect_league_error(http_get(port, "/api/leagues/77"), 404, "not_found");
   ASSERT_EQ(create(alice, good).status, 201u);
   ASSERT_EQ(create(alice, good).status, 201u);
-  expect_error(create(alice, good), 409, "too_many_leagues");
+  expect_league_error(create(alice, good), 409, "too_many_leagues");
   const auto list = http_get(port, "/api/leagues?limit=1").json();
   EXPECT_EQ(list["total"], 2);
   EXPECT_EQ(list["leagues"].size(), 1u);

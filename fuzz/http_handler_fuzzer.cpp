@@ -75,6 +75,7 @@ struct harness {
   srv::ladder::ladder_service ladder_facts;
   srv::ladder::ladder_cache ladder;
   srv::bouts::model_cache models;
+  srv::bouts::lease_keeper leases;  // never started: the pool plays nothing here
   srv::bouts::worker_pool pool;
   srv::bouts::replay_cache replay_cache;
   srv::bouts::replay_queue replay_queue;
@@ -109,10 +110,11 @@ struct harness {
         db(srv::storage::database::open(settings.database)),
         stats(http::api::route_names()),
         ladder_facts(*db, settings.ladder_settings, events,
-                     {std::string(srv::bouts::engine_version), false, {}, {}}),
+                     {std::string(srv::bouts::engine_version), false, {}, {}, {}}),
         ladder(*db, settings.ladder_settings.placement_matches, nullptr),
         models(*db, events),
-        pool(*db, models, stats, events, {1, false, 0, 3}, nullptr, nullptr),
+        leases(*db, events, {"fuzz/1/00000000"}, [] { return false; }),
+        pool(*db, models, stats, events, leases, {1, false, 0, 3}, nullptr, nullptr),
         replay_cache(1 << 20),
         replay_queue({1, 16, 10}),  // never started: the store has no finished bout to replay
         replays(*db, models, replay_queue, replay_cache),

@@ -16,7 +16,6 @@ MODELS_DIR defaults to ../shared/models (the 14 real models), BUILD_DIR to build
    two api nodes on PostgreSQL (wrk -t1 -c16 on each at once, their sum), 10 s
    per run, three runs each, interleaved.
 """
-import json
 import os
 import signal
 import statistics
@@ -28,7 +27,7 @@ import time
 import urllib.parse
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from server_bench import request, variant, wrk  # noqa: E402
+from server_bench import upload_variants, wrk  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 URL = sys.argv[1] if len(sys.argv) > 1 else os.environ.get("SODASUMO_TEST_POSTGRES")
@@ -106,18 +105,6 @@ def worker_scaling(tmp):
     print(f"  2 / 1: {statistics.median(rates[2]) / statistics.median(rates[1]):.2f}x")
 
 
-def upload_thousand(port):
-    _, body = request(port, "POST", "/api/accounts", json.dumps({"name": "bench"}).encode())
-    token = json.loads(body)["token"]
-    project = os.path.join(ROOT, "models")
-    bases = [open(os.path.join(project, f)).read() for f in sorted(os.listdir(project)) if f.endswith(".xml")]
-    for i in range(1000):
-        status, body = request(port, "POST", f"/api/models?name=m{i}", variant(bases[i % len(bases)], i).encode(),
-                               token, "application/xml")
-        if status != 201:
-            raise SystemExit(f"upload {i}: {status} {body[:200]}")
-
-
 def ladder_reads(tmp):
     quiet = ("--no-ladder", "--placement-matches", "0", "--upload-quota", "100000", "--costly-per-minute", "1000000")
     lite = node(os.path.join(tmp, "reads.db"), tmp, *quiet)
@@ -125,16 +112,16 @@ def ladder_reads(tmp):
     psql(URL, f"CREATE SCHEMA {schema}")
     apis = []
     try:
-        upload_thousand(lite.port)
+        upload_variants(lite.port, 1000)
         apis = [node(schema_url(schema), tmp, "--role", "api", *quiet) for _ in range(2)]
-        upload_thousand(apis[0].port)
+        upload_variants(apis[0].port, 1000)
         single, fleet = [], []
         for _ in range(3):
             single.append(wrk(lite.port, "/api/ladder")[0])
             out = [None, None]
 
             def one(i):
-                out[i] = wrk_c16(apis[i].port, "/api/ladder")
+                out[i] = wrk(apis[i].port, "/api/ladder", 16)[0]
 
             threads = [threading.Thread(target=one, args=(i,)) for i in range(2)]
             for t in threads:
@@ -151,13 +138,6 @@ def ladder_reads(tmp):
         for n in apis:
             n.stop()
         psql(URL, f"DROP SCHEMA {schema} CASCADE")
-
-
-def wrk_c16(port, path):
-    import re
-    out = subprocess.run(["wrk", "-t1", "-c16", "-d10s", f"http://127.0.0.1:{port}{path}"],
-                         capture_output=True, text=True, check=True).stdout
-    return float(re.search(r"Requests/sec:\s+([\d.]+)", out).group(1))
 
 
 if __name__ == "__main__":

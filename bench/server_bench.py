@@ -64,8 +64,8 @@ def variant(xml, n):
     return xml[:m.start(2)] + repr(y) + xml[m.end(2):]
 
 
-def wrk(port, path):
-    out = subprocess.run(["wrk", "-t1", "-c32", "-d10s", "--latency", f"http://127.0.0.1:{port}{path}"],
+def wrk(port, path, connections=32):
+    out = subprocess.run(["wrk", "-t1", f"-c{connections}", "-d10s", "--latency", f"http://127.0.0.1:{port}{path}"],
                          capture_output=True, text=True, check=True).stdout
     rps = float(re.search(r"Requests/sec:\s+([\d.]+)", out).group(1))
     p99 = re.search(r"99%\s+([\d.]+)(us|ms|s)", out)
@@ -73,18 +73,24 @@ def wrk(port, path):
     return rps, float(p99.group(1)) * scale
 
 
+def upload_variants(port, n):
+    """n variants of the project's models, uploaded by a new account (the server needs
+    --upload-quota and --costly-per-minute raised for this)."""
+    _, body = request(port, "POST", "/api/accounts", json.dumps({"name": "bench"}).encode())
+    token = json.loads(body)["token"]
+    bases = [open(os.path.join(MODELS, f)).read() for f in sorted(os.listdir(MODELS)) if f.endswith(".xml")]
+    for i in range(n):
+        status, body = request(port, "POST", f"/api/models?name=m{i}", variant(bases[i % len(bases)], i).encode(),
+                               token, "application/xml")
+        if status != 201:
+            raise SystemExit(f"upload {i}: {status} {body[:200]}")
+
+
 def ladder_benchmark(tmp):
     proc, port = start(os.path.join(tmp, "ladder.db"), "--no-ladder", "--placement-matches", "0",
                        "--upload-quota", "100000", "--costly-per-minute", "1000000")
     try:
-        _, body = request(port, "POST", "/api/accounts", json.dumps({"name": "bench"}).encode())
-        token = json.loads(body)["token"]
-        bases = [open(os.path.join(MODELS, f)).read() for f in sorted(os.listdir(MODELS)) if f.endswith(".xml")]
-        for i in range(1000):
-            status, body = request(port, "POST", f"/api/models?name=m{i}", variant(bases[i % len(bases)], i).encode(),
-                                   token, "application/xml")
-            if status != 201:
-                raise SystemExit(f"upload {i}: {status} {body[:200]}")
+        upload_variants(port, 1000)
         print("GET /api/ladder, 1,000 models; wrk -t1 -c32 -d10s, 3 runs each, interleaved")
         runs = {"/api/ladder": [], "/api/ladder?offset=500&limit=50": [], "/healthz": []}
         for _ in range(3):

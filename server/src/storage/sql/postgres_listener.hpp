@@ -1,5 +1,5 @@
-// LISTEN/NOTIFY on a dedicated PostgreSQL session, for invalidating caches
-// across nodes (issue 16, phase 2). A notification sent inside a transaction
+// LISTEN/NOTIFY on a dedicated PostgreSQL session: how events reach the other
+// nodes of a fleet (events/postgres_relay). A notification sent inside a transaction
 // (`SELECT pg_notify(?, ?)` through the seam) goes out only when it commits,
 // so whoever hears it can already read the change. PostgreSQL delivers each
 // notification to every session listening on its channel at commit time;

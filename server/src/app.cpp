@@ -105,7 +105,9 @@ app::app(config c)
       evaluate_queue_({config_.evaluate_workers, config_.evaluate_queue, 10}),
       sandbox_(models_, preview_queue_, evaluate_queue_),
       ioc_(config_.resolved_io_threads()),
-      live_(ioc_, *db_, replays_, metrics_, {config_.max_live_bouts, config_.max_viewers}),
+      live_(ioc_, *db_, replays_, metrics_,
+            {config_.max_live_bouts, config_.max_viewers, config_.role != node_role::worker,
+             db_->shared() && config_.role != node_role::worker}),
       leases_(*db_, events_,
               {bouts::unique_holder(config_.node_name), config_.lease, db_->shared(), config_.max_bout_attempts,
                config_.ladder_settings.max_attempts},
@@ -173,6 +175,9 @@ void app::wire_events() {
   });
   // Ends its broadcast, or hands its waiting viewers a replay.
   events_.subscribe<bout_stored>([this](const bout_stored& e) { live_.on_stored(e.bout); });
+  // Another node's worker broadcasts a bout: this node plays it too and shows
+  // it from the stored start (its own are shown already).
+  events_.subscribe<broadcast_started>([this](const broadcast_started& e) { live_.adopt(e.bout); });
   events_.subscribe<bout_stored>([this](const bout_stored& e) {
     if (e.bout.spec.kind == storage::bout_kind::league) leagues_.notify();
   });

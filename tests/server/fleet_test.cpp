@@ -3,8 +3,10 @@
 // Workers serve only their ops endpoints; the api nodes, which play nothing,
 // see what the workers store through relayed events; a worker killed with
 // kill -9 mid-bout loses nothing, since its bouts' leases end and the other
-// worker plays them; the league completes; no bout is stored twice.
-// PostgreSQL only (a SQLite file is one process's).
+// worker plays them; the league completes; no bout is stored twice. A viewer
+// whose api node is killed mid-broadcast reconnects to the other api node,
+// which plays the bout itself from the stored start, and sees it through to
+// the stored result. PostgreSQL only (a SQLite file is one process's).
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -12,7 +14,10 @@
 #include <set>
 #include <sstream>
 
+#include "bouts/bout_runner.hpp"
 #include "server_fixture.hpp"
+#include "soda/replay.hpp"
+#include "test_websocket.hpp"
 #include "utc_time.hpp"
 
 namespace {
@@ -153,6 +158,148 @@ TEST(Fleet, TwoApiNodesAndTwoWorkersRunTheLadderAndALeagueAndAKilledWorkerLosesN
   EXPECT_EQ(fleet_count(db, "SELECT count(*) FROM (SELECT pairing_id FROM matches WHERE status = 'done' "
                             "GROUP BY pairing_id HAVING count(*) > 1) AS twice"),
             0);
+}
+
+// What a viewer saw of a bout: its `bout` message, the first and last frame
+// records, and the positions decoded up to the trailer.
+struct viewed {
+  std::optional<nlohmann::json> hello, result;
+  int first_frame = 0, last_frame = 0, frame_records = 0;
+  bool trailer = false;
+  soda::replay_stream_decoder decoder;
+  std::string error;
+  std::chrono::system_clock::time_point result_at;
+};
+
+// Reads until the result, or until `stop_after` frame records when given.
+void view(ws_viewer& v, viewed& seen, std::optional<int> stop_after = std::nullopt) {
+  while (auto m = v.read(std::chrono::seconds(30))) {
+    if (!m->binary) {
+      const auto j = m->json();
+      if (j.value("type", "") == "bout") seen.hello = j;
+      if (j.value("type", "") == "result") {
+        seen.result = j;
+        seen.result_at = std::chrono::system_clock::now();
+        return;
+      }
+      continue;
+    }
+    std::span<const std::uint8_t> bytes(reinterpret_cast<const std::uint8_t*>(m->data.data()), m->data.size());
+    if (!seen.decoder.has_header()) {
+      if (auto ok = seen.decoder.accept_header(bytes); !ok) seen.error = ok.error().to_string();
+      continue;
+    }
+    const auto kind = seen.decoder.accept_record(bytes);
+    if (!kind) {
+      seen.error = kind.error().to_string();
+      return;
+    }
+    if (*kind == soda::record_kind::trailer) {
+      seen.trailer = true;
+      continue;
+    }
+    if (seen.frame_records++ == 0) seen.first_frame = seen.decoder.frame();
+    seen.last_frame = seen.decoder.frame();
+    if (stop_after && seen.frame_records >= *stop_after) return;
+  }
+}
+
+TEST(Fleet, AViewerWhoseApiNodeDiesMidBroadcastSeesItThroughOnTheOther) {
+  if (!testing_postgres()) GTEST_SKIP() << "a fleet needs PostgreSQL (SODASUMO_TEST_POSTGRES)";
+  temp_dir dir;
+  const auto db = dir.path() / "fleet.db";
+  const std::vector<std::string> common = {"--lease-seconds", "3", "--no-ladder"};
+  auto api1 = std::make_unique<server_process>(db, with(common, {"--role", "api", "--node-name", "api-1"}));
+  server_process api2(db, with(common, {"--role", "api", "--node-name", "api-2"}));
+  server_process worker(db, with(common, {"--role", "worker", "--workers", "1", "--node-name", "worker"}));
+
+  const auto token = register_account(api1->port(), "carol");
+  std::vector<long long> models;
+  for (const char* name : {"inchworm", "caterpillar"}) {
+    const auto r = upload(api1->port(), token, read_text(project_model_path(name)), name);
+    ASSERT_EQ(r.status, 201u) << r.body;
+    models.push_back(r.json()["id"].get<long long>());
+  }
+  // Both api nodes' TVs, idle until the bout starts.
+  ws_viewer tv1(api1->port(), "/api/tv");
+  ws_viewer tv2(api2.port(), "/api/tv");
+  const int seconds = 6;
+  const auto asked = http_post(api1->port(), "/api/bouts",
+                               nlohmann::json{{"left", models[0]}, {"right", models[1]}, {"seconds", seconds},
+                                              {"live", true}}
+                                   .dump(),
+                               bearer(token));
+  ASSERT_EQ(asked.status, 202u) << asked.body;
+  const auto id = std::to_string(asked.json()["id"].get<long long>());
+
+  // A second and a half of it on api-1, which no worker runs on: it plays the
+  // bout itself from the start the worker stored.
+  viewed before;
+  {
+    ws_viewer v(api1->port(), "/api/bouts/" + id + "/live", 0, token);
+    view(v, before, 75);
+  }
+  ASSERT_TRUE(before.error.empty()) << before.error;
+  ASSERT_TRUE(before.hello.has_value());
+  EXPECT_EQ((*before.hello)["mode"], "live");
+  ASSERT_EQ(before.frame_records, 75) << api1->log();
+  // Each TV chose it, as each node knows of the same broadcasts.
+  for (auto* tv : {&tv1, &tv2}) {
+    std::optional<nlohmann::json> shows;
+    while (auto m = tv->read(std::chrono::seconds(10))) {
+      if (!m->binary && m->json().value("type", "") == "bout") {
+        shows = m->json();
+        break;
+      }
+    }
+    ASSERT_TRUE(shows.has_value());
+    EXPECT_EQ(std::to_string((*shows)["bout"]["id"].get<long long>()), id);
+  }
+  api1->kill(SIGKILL);
+  EXPECT_EQ(api1->wait(), 128 + SIGKILL);
+  api1.reset();
+
+  // The other api node shows it from where it is now, to the worker's result.
+  viewed after;
+  {
+    ws_viewer v(api2.port(), "/api/bouts/" + id + "/live");
+    view(v, after);
+  }
+  ASSERT_TRUE(after.error.empty()) << after.error;
+  ASSERT_TRUE(after.hello.has_value()) << api2.log();
+  EXPECT_EQ((*after.hello)["mode"], "live");
+  ASSERT_TRUE(after.result.has_value()) << api2.log();
+  EXPECT_TRUE(after.trailer);
+  // It went on: from the keyframe before where the bout had got to, not from frame 1.
+  EXPECT_GE(after.first_frame, before.last_frame - soda::default_keyframe_interval);
+  EXPECT_GT(after.first_frame, 1);
+
+  const auto stored = http_get(api2.port(), "/api/bouts/" + id).json();
+  ASSERT_EQ(stored["status"], "done") << stored.dump();
+  const int frames = stored["result"]["frames"].get<int>();
+  EXPECT_EQ(after.last_frame, frames);
+  EXPECT_EQ((*after.result)["bout"]["result"], stored["result"]);
+  ASSERT_TRUE(after.decoder.result().has_value());
+  EXPECT_EQ(soda::server::bouts::hash_hex(after.decoder.result()->trajectory_hash),
+            stored["result"]["trajectory_hash"]);
+  // api-2's own frames are the bout's: its last frame is the replay's.
+  const auto file = http_get(api2.port(), "/api/bouts/" + id + "/replay");
+  ASSERT_EQ(file.status, 200u) << file.body;
+  const auto replay = soda::decode_replay(
+      std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(file.body.data()), file.body.size()));
+  ASSERT_TRUE(replay.has_value());
+  const auto last = replay->at(frames);
+  const auto shown = after.decoder.positions();
+  EXPECT_TRUE(std::equal(last.left.x.begin(), last.left.x.end(), shown.left_x.begin(), shown.left_x.end()));
+  EXPECT_TRUE(std::equal(last.right.y.begin(), last.right.y.end(), shown.right_y.begin(), shown.right_y.end()));
+
+  // Played once, by the worker; and its result came with the last frame's time.
+  EXPECT_EQ(fleet_count(db, "SELECT attempts FROM bouts WHERE id = " + id), 1);
+  const auto start = soda::server::parse_utc(
+      open_raw(db)->run("SELECT broadcast_start FROM bouts WHERE id = " + id).front().text(0));
+  ASSERT_TRUE(start.has_value());
+  EXPECT_GE(after.result_at, *start + std::chrono::milliseconds(20 * frames) - std::chrono::milliseconds(100));
+  EXPECT_EQ(fleet_count(db, "SELECT count(*) FROM bouts WHERE status = 'running'"), 0);
 }
 
 TEST(Fleet, ARoleOtherThanAllNeedsPostgres) {

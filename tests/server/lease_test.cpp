@@ -126,6 +126,36 @@ TEST_F(LeaseTest, AGracefulStopHandsBackOnlyItsOwnBouts) {
   EXPECT_FALSE(finish(s, mine->id, "node/a"));
 }
 
+// A broadcast's start: written by the holder only, once; a requeued
+// broadcast keeps it, so every node's copy goes on from where it was.
+TEST_F(LeaseTest, ABroadcastStartIsTheHoldersAndOutlivesARequeue) {
+  store s(db, {});
+  const auto a = s.create_account("alice", "h");
+  s.insert_model(fake_model(a->id, 1), std::nullopt);
+  s.insert_model(fake_model(a->id, 2), std::nullopt);
+  s.enqueue_bout({bout_kind::challenge, 1, 2, soda::ruleset::arena, 5, soda::direction::automatic,
+                  soda::direction::automatic, std::nullopt, true},
+                 priority_challenge);
+  const auto b = claim(s, "node/a");
+  ASSERT_TRUE(b && b->spec.live);
+  EXPECT_FALSE(b->broadcast_start.has_value());
+  const auto start = [&](const std::string& holder, const std::string& at) {
+    return s.db->write(bouts::start_broadcast, b->id, holder, at);
+  };
+  EXPECT_FALSE(start("node/b", now).has_value());
+  EXPECT_EQ(start("node/a", now), now);
+  EXPECT_EQ(start("node/a", deadline), now);  // once
+  ASSERT_EQ(s.db->read(bouts::broadcasting, 10).size(), 1u);
+  EXPECT_EQ(s.db->read(bouts::broadcasting, 10).front().broadcast_start, now);
+
+  EXPECT_EQ(s.db->write(bouts::requeue_abandoned, std::optional<std::string>(after_deadline)), 1);
+  EXPECT_TRUE(s.db->read(bouts::broadcasting, 10).empty());  // not running: nobody holds its result
+  const auto again = claim(s, "node/b");
+  ASSERT_TRUE(again);
+  EXPECT_EQ(again->broadcast_start, now);
+  EXPECT_EQ(start("node/b", deadline), now);
+}
+
 TEST_F(LeaseTest, ABoutAbandonedTooOftenFailsAndVoidsItsMatchTheRestGoBack) {
   soda::server::ladder::ladder_settings settings;
   store s(db, settings);

@@ -11,10 +11,16 @@ namespace events = soda::server::events;
 namespace storage = soda::server::storage;
 
 std::optional<storage::bout_record> stored_bout(storage::row_id id) {
-  if (id != 7) return std::nullopt;
   storage::bout_record b;
-  b.id = 7;
-  b.status = storage::bout_status::done;
+  b.id = id;
+  if (id == 7) {
+    b.status = storage::bout_status::done;
+  } else if (id == 9) {
+    b.status = storage::bout_status::running;
+    b.broadcast_start = "2026-12-22T12:00:00.000Z";
+  } else if (id != 10) {  // 10: running, not broadcast
+    return std::nullopt;
+  }
   return b;
 }
 
@@ -45,6 +51,10 @@ TEST(RelayWire, EveryEventDecodesToItself) {
   const auto pass = std::get<events::league_changed>(
       round_trip(events::league_changed{std::nullopt, events::league_change::advanced}));
   EXPECT_FALSE(pass.league_id.has_value());
+  b.id = 9;
+  const auto started = std::get<events::broadcast_started>(round_trip(events::broadcast_started{b}));
+  EXPECT_EQ(started.bout.id, 9);
+  EXPECT_EQ(started.bout.broadcast_start, "2026-12-22T12:00:00.000Z");  // as read back
   EXPECT_EQ(std::get<events::ladder_changed>(round_trip(events::ladder_changed{events::ladder_change::booked})).change,
             events::ladder_change::booked);
 }
@@ -56,6 +66,8 @@ TEST(RelayWire, APayloadThatIsNotAnEventIsRefused) {
                           R"({"node":"n","event":"model_changed","model":-5,"change":"uploaded"})",
                           R"({"node":"n","event":"bout_stored","bout":8,"match_completed":false})",
                           R"({"node":"n","event":"bout_stored","bout":7})",
+                          R"({"node":"n","event":"broadcast_started","bout":8})",
+                          R"({"node":"n","event":"broadcast_started","bout":10})",
                           R"({"node":"n","event":"league_changed","league":"4","change":"created"})"}) {
     EXPECT_FALSE(events::decode(bad, stored_bout).has_value()) << bad;
   }

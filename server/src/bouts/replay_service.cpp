@@ -33,7 +33,46 @@ class cancellable_recorder : public soda::frame_sink {
   soda::replay_recorder inner_;
 };
 
+// Any sink, stopped at the next frame once the server stops.
+class cancellable_sink : public soda::frame_sink {
+ public:
+  cancellable_sink(const std::atomic<bool>& cancel, soda::frame_sink& inner) : cancel_(cancel), inner_(inner) {}
+  void begin(const soda::bout_setup& s) override { inner_.begin(s); }
+  void frame(const soda::frame_view& v) override {
+    if (cancel_.load(std::memory_order_relaxed)) throw replay_cancelled{};
+    inner_.frame(v);
+  }
+  void end(const soda::bout_result& r) override { inner_.end(r); }
+
+ private:
+  const std::atomic<bool>& cancel_;
+  soda::frame_sink& inner_;
+};
+
 }  // namespace
+
+void replay_service::rehearse(const storage::bout_record& bout, std::shared_ptr<soda::frame_sink> sink,
+                              std::function<void(replay_outcome)> done) {
+  auto answer_once = std::make_shared<std::function<void(replay_outcome)>>(std::move(done));
+  replay_queue::job j{
+      [this, bout, sink, answer_once](const std::atomic<bool>& cancel) {
+        try {
+          const auto left = models_.get(bout.spec.left_id);
+          const auto right = models_.get(bout.spec.right_id);
+          cancellable_sink guarded(cancel, *sink);
+          play(bout.spec, *left, *right, &guarded);
+          (*answer_once)({nullptr, std::nullopt, {}});
+        } catch (const replay_cancelled&) {
+          (*answer_once)({nullptr, replay_failure::stopping, "the server is stopping"});
+        } catch (const std::exception& e) {
+          (*answer_once)({nullptr, replay_failure::error, e.what()});
+        }
+      },
+      [answer_once] { (*answer_once)({nullptr, replay_failure::stopping, "the server is stopping"}); }};
+  if (queue_.try_post(std::move(j))) return;
+  if (queue_.stopping()) return (*answer_once)({nullptr, replay_failure::stopping, "the server is stopping"});
+  (*answer_once)({nullptr, replay_failure::busy, "the replay queue is full"});
+}
 
 void replay_service::fetch(storage::row_id id, std::function<void(replay_outcome)> done) {
   if (auto hit = cache_.find(id)) return done({std::move(hit), std::nullopt, {}});

@@ -18,6 +18,7 @@
 
 #include <functional>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -26,6 +27,7 @@
 #include "bouts/model_cache.hpp"
 #include "bouts/replay_cache.hpp"
 #include "bouts/replay_queue.hpp"
+#include "soda/frame_sink.hpp"
 #include "storage/database.hpp"
 #include "storage/records.hpp"
 
@@ -57,6 +59,14 @@ class replay_service {
   // Calls `done` exactly once: inline when the answer needs no replay thread
   // (cached, refused), else from a replay thread or the stopping thread.
   void fetch(storage::row_id bout, std::function<void(replay_outcome)> done);
+  // Plays a bout that has no result yet (a broadcast that this node shows
+  // while another node's worker holds the result) into `sink`, on a replay
+  // thread, from the same row a worker plays it from, so the frames are the
+  // worker's. Nothing to check it against yet, and nothing cached: the
+  // caller keeps the frames. `done` gets no failure on success; it is called
+  // once, as fetch's is. Not merged per bout: the caller plays each once.
+  void rehearse(const storage::bout_record& bout, std::shared_ptr<soda::frame_sink> sink,
+                std::function<void(replay_outcome)> done);
   // Bouts whose replay is being computed or queued (for tests and metrics).
   int in_flight() const;
 

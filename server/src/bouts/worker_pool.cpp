@@ -165,9 +165,20 @@ bool worker_pool::run_one_bout() {
     spdlog::debug("bout {} ({} v {}) played in {:.1f} ms; broadcasting", bout->id, bout->left_name,
                   bout->right_name, wall.count() * 1e3);
     try {
-      recording->broadcast([this, b = *bout, stored, wall]() mutable {
+      // Stored first, so every node paces the bout from the same start; a
+      // requeued broadcast keeps the start it had.
+      const auto start = db_.write(storage::bouts::start_broadcast, bout->id, leases_.settings().holder,
+                                   utc_now_text());
+      if (!start) {
+        spdlog::warn("bout {}: no longer this process's; it is not broadcast from here", bout->id);
+        --holding_;
+        return true;
+      }
+      bout->broadcast_start = *start;
+      recording->broadcast(*start, [this, b = *bout, stored, wall]() mutable {
         post([this, b = std::move(b), stored, wall]() mutable { settle(std::move(b), stored, {}, wall); });
       });
+      events_.publish(events::broadcast_started{*bout});
       return true;
     } catch (const std::exception& e) {
       spdlog::error("bout {}: cannot broadcast ({}); its result is stored at once", bout->id, e.what());

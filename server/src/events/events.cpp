@@ -6,7 +6,8 @@ namespace soda::server::events {
 
 std::string_view name_of(const event& e) {
   static constexpr std::array<std::string_view, std::variant_size_v<event>> names = {
-      "bout_stored", "bouts_queued", "model_changed", "league_changed", "ladder_changed"};
+      "bout_stored", "bouts_queued", "model_changed", "league_changed", "ladder_changed",
+      "broadcast_started"};
   return names[e.index()];
 }
 

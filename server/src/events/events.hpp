@@ -31,6 +31,15 @@ struct bout_stored {
   bool match_completed = false;  // its match's outcome was stored with it
 };
 
+// A broadcast bout's frames began to go out (`bout.broadcast_start` is
+// stored). Published by the worker that plays it, once the start is stored
+// and its own broadcast runs; other nodes play the bout themselves and show
+// it from that start (live/live_service.hpp). Its result follows as
+// bout_stored, once the broadcast's last frame is due.
+struct broadcast_started {
+  storage::bout_record bout;
+};
+
 // Bouts were queued (a challenge, a league round): a worker may claim them.
 struct bouts_queued {
   int count = 1;
@@ -66,7 +75,8 @@ struct ladder_changed {
   ladder_change change = ladder_change::refit;
 };
 
-using event = std::variant<bout_stored, bouts_queued, model_changed, league_changed, ladder_changed>;
+using event = std::variant<bout_stored, bouts_queued, model_changed, league_changed, ladder_changed,
+                           broadcast_started>;
 
 // For logs: "bout_stored", "model_changed", ...
 std::string_view name_of(const event& e);

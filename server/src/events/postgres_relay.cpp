@@ -47,6 +47,8 @@ std::string encode(const event& e, const std::string& node) {
         if constexpr (std::is_same_v<T, bout_stored>) {
           j["bout"] = x.bout.id;
           j["match_completed"] = x.match_completed;
+        } else if constexpr (std::is_same_v<T, broadcast_started>) {
+          j["bout"] = x.bout.id;
         } else if constexpr (std::is_same_v<T, bouts_queued>) {
           j["count"] = x.count;
         } else if constexpr (std::is_same_v<T, model_changed>) {
@@ -56,6 +58,7 @@ std::string encode(const event& e, const std::string& node) {
           j["league"] = x.league_id ? json(*x.league_id) : json(nullptr);
           j["change"] = wire(x.change, league_changes);
         } else {
+          static_assert(std::is_same_v<T, ladder_changed>, "every event has a wire form");
           j["change"] = wire(x.change, ladder_changes);
         }
       },
@@ -78,6 +81,13 @@ std::optional<relayed> decode(const std::string& payload,
     auto bout = find_bout(*id);
     if (!bout) return std::nullopt;
     out.what = bout_stored{std::move(*bout), j["match_completed"].get<bool>()};
+  } else if (kind == "broadcast_started") {
+    const auto id = id_of(j.value("bout", json()));
+    if (!id) return std::nullopt;
+    auto bout = find_bout(*id);
+    // Stored before it was told, so a bout without a start is not this event.
+    if (!bout || !bout->broadcast_start) return std::nullopt;
+    out.what = broadcast_started{std::move(*bout)};
   } else if (kind == "bouts_queued") {
     const auto count = j.value("count", json());
     if (!count.is_number_integer() || count.get<int>() < 1) return std::nullopt;

@@ -13,8 +13,8 @@
 // their polls and rebuilds (events.hpp). A queue past `max_queued` drops the
 // oldest and says so once a minute.
 //
-// In: a listener thread on another session of its own; for bout_stored it
-// reads the bout as stored. If the session drops it reconnects, and publishes
+// In: a listener thread on another session of its own; for bout_stored and
+// broadcast_started it reads the bout as stored. If the session drops it reconnects, and publishes
 // ladder_changed and bouts_queued, since what it missed is unknown.
 //
 // Wire form: {"node": "...", "event": "bout_stored", ...} with the event's

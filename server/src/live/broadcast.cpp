@@ -28,9 +28,12 @@ broadcast::broadcast(net::any_io_executor ex, broadcast_info info,
       period_(std::chrono::duration_cast<clock::duration>(
           std::chrono::duration<double>(1.0 / (frames_per_second * info_.speed)))) {}
 
-void broadcast::start() {
-  net::dispatch(strand_, [self = shared_from_this()] {
-    self->started_ = clock::now();
+void broadcast::start(std::optional<utc_ms> at) {
+  // The steady clock paces; the wall clock says only where the stored start lies.
+  const auto now = clock::now();
+  const auto started = at ? now - std::chrono::duration_cast<clock::duration>(utc_now() - *at) : now;
+  net::dispatch(strand_, [self = shared_from_this(), started] {
+    self->started_ = started;
     self->released_ = 0;
     for (auto& g : self->groups_) g->send({self->tape_->header(), message_role::header, 0, nullptr});
     self->tick();
@@ -112,7 +115,11 @@ void broadcast::tick() {
   if (released_ == tape_->frames()) {
     if (!last_frame_reported_) {
       last_frame_reported_ = true;
-      if (on_last_frame_) {
+      if (early_result_) {
+        auto [final_bout, after] = std::move(*early_result_);
+        early_result_.reset();
+        finish(final_bout, after);
+      } else if (on_last_frame_) {
         on_last_frame_();
       } else {
         complete(info_.bout);
@@ -139,16 +146,23 @@ void broadcast::complete(nlohmann::json final_bout, std::function<void()> after)
       if (after) after();
       return;
     }
-    self->over_ = true;
-    self->end_accepting();
-    self->timer_.cancel();
-    const outgoing trailer{self->tape_->trailer(), message_role::trailer, self->tape_->frames(),
-                           self->tape_->final_keyframe()};
-    const auto result = control_message(to_json_text({{"type", "result"}, {"bout", final_bout}}));
-    for (auto& g : self->groups_) g->finish({trailer, result});
-    self->groups_.clear();
-    if (after) after();
+    if (self->released_ < self->tape_->frames()) {
+      self->early_result_.emplace(std::move(final_bout), std::move(after));
+      return;
+    }
+    self->finish(final_bout, after);
   });
+}
+
+void broadcast::finish(const nlohmann::json& final_bout, const std::function<void()>& after) {
+  over_ = true;
+  end_accepting();
+  timer_.cancel();
+  const outgoing trailer{tape_->trailer(), message_role::trailer, tape_->frames(), tape_->final_keyframe()};
+  const auto result = control_message(to_json_text({{"type", "result"}, {"bout", final_bout}}));
+  for (auto& g : groups_) g->finish({trailer, result});
+  groups_.clear();
+  if (after) after();
 }
 
 void broadcast::abort(int code, std::string reason) {

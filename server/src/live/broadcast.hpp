@@ -4,8 +4,12 @@
 // The frames are already on the tape; the broadcast only decides when each
 // leaves. Each frame is handed to every viewer as the same shared buffer.
 //
-// After the last frame it calls `on_last_frame` (which stores the result) and
-// waits for complete(), which sends the trailer and the `result` message.
+// A live broadcast starts from the stored start time (on every node alike),
+// so a broadcast built late releases at once the frames already due.
+// complete() (the result is stored) sends the trailer and the `result`
+// message, but never before the last frame is due: a result that arrives
+// early waits for it. If the last frame goes out first, the broadcast calls
+// `on_last_frame` (which looks for the result) and waits for complete().
 // Without an `on_last_frame` (a replay: the result is known) it completes
 // itself with `info.bout`.
 // The viewers are kept in groups by the strand they run on (viewer_group):
@@ -22,7 +26,9 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <boost/asio/any_io_executor.hpp>
@@ -34,6 +40,7 @@
 #include "live/viewer.hpp"
 #include "live/viewer_group.hpp"
 #include "storage/records.hpp"
+#include "utc_time.hpp"
 
 namespace soda::server::live {
 
@@ -53,7 +60,8 @@ class broadcast : public std::enable_shared_from_this<broadcast> {
   broadcast(boost::asio::any_io_executor ex, broadcast_info info,
             std::shared_ptr<const frame_tape> tape, std::function<void()> on_last_frame);
 
-  void start();
+  // Frame f goes out at `at` + f * period; without `at`, from now.
+  void start(std::optional<utc_ms> at = std::nullopt);
   // From any thread. A viewer who joins after frame 0 gets the latest
   // keyframe and the deltas since, then goes on live.
   void attach(std::shared_ptr<viewer> v, std::string channel = {});
@@ -76,6 +84,7 @@ class broadcast : public std::enable_shared_from_this<broadcast> {
  private:
   void tick();
   void send_frame(int f);
+  void finish(const nlohmann::json& final_bout, const std::function<void()>& after);
   std::vector<outgoing> catch_up(const std::string& channel) const;
   viewer_group& group_of(const viewer& v);
   // On the strand: the broadcast is over; no viewer may attach any more.
@@ -91,6 +100,8 @@ class broadcast : public std::enable_shared_from_this<broadcast> {
   int released_ = -1;  // frames sent; -1 before start
   bool last_frame_reported_ = false;
   bool over_ = false;
+  // A result that came before the last frame was due.
+  std::optional<std::pair<nlohmann::json, std::function<void()>>> early_result_;
   std::vector<std::shared_ptr<viewer_group>> groups_;
   std::shared_ptr<std::atomic<int>> viewer_count_ = std::make_shared<std::atomic<int>>(0);
   std::mutex accept_mutex_;

@@ -6,10 +6,13 @@
 #include "json_views.hpp"
 #include "storage/bouts.hpp"
 #include "storage/models.hpp"
+#include "utc_time.hpp"
 
 namespace soda::server::live {
 
 namespace {
+
+constexpr std::chrono::milliseconds frame_period{1000 / frames_per_second};
 
 nlohmann::json live_view(const storage::bout_record& b) {
   auto j = bout_json(b);
@@ -36,28 +39,40 @@ void tell_failed(viewer& v, const storage::bout_record& b) {
 // The tape of a bout being played for broadcast, on the worker playing it.
 class live_recording final : public bouts::broadcaster::recording {
  public:
-  live_recording(live_service& live, storage::bout_record bout)
-      : live_(live), bout_(std::move(bout)) {}
-  void begin(const bout_setup& setup) override { tape_.begin(setup); }
-  void frame(const frame_view& v) override { tape_.frame(v); }
-  void end(const bout_result& r) override { tape_.end(r); }
-  void broadcast(std::function<void()> finish) override {
-    live_.start(bout_, tape_.take(), std::move(finish));
+  live_recording(live_service& live, storage::bout_record bout, bool keeps_frames)
+      : live_(live), bout_(std::move(bout)), keeps_frames_(keeps_frames) {}
+  void begin(const bout_setup& setup) override {
+    frames_ = setup.frames;
+    if (keeps_frames_) tape_.begin(setup);
+  }
+  void frame(const frame_view& v) override {
+    if (keeps_frames_) tape_.frame(v);
+  }
+  void end(const bout_result& r) override {
+    frames_ = r.frames;
+    if (keeps_frames_) tape_.end(r);
+  }
+  void broadcast(const std::string& start, std::function<void()> finish) override {
+    std::optional<frame_tape> tape;
+    if (keeps_frames_) tape = tape_.take();
+    live_.begin(bout_, start, frames_, std::move(tape), std::move(finish));
   }
 
  private:
   live_service& live_;
   storage::bout_record bout_;
+  bool keeps_frames_;
+  int frames_ = 0;
   tape_recorder tape_;
 };
 
 std::unique_ptr<bouts::broadcaster::recording> live_service::record(const storage::bout_record& b) {
-  return std::make_unique<live_recording>(*this, b);
+  return std::make_unique<live_recording>(*this, b, settings_.shows_viewers);
 }
 
 live_service::live_service(boost::asio::io_context& ioc, storage::database& db,
-                           bouts::replay_service& replays, metrics& stats, live_limits limits)
-    : ioc_(ioc), db_(db), replays_(replays), stats_(stats), limits_(limits),
+                           bouts::replay_service& replays, metrics& stats, live_settings settings)
+    : ioc_(ioc), db_(db), replays_(replays), stats_(stats), settings_(settings),
       tv_(ioc, *this, db) {
   for (std::size_t i = 0; i < viewer_strand_count; ++i) {
     viewer_strands_.push_back(boost::asio::make_strand(ioc));
@@ -71,7 +86,7 @@ live_service::strand_type live_service::viewer_strand() {
 
 bool live_service::has_room() const {
   std::scoped_lock lock(mutex_);
-  return !stopped_ && static_cast<int>(live_.size()) < limits_.max_live_bouts;
+  return !stopped_ && static_cast<int>(finishers_.size()) < settings_.max_live_bouts;
 }
 
 double live_service::interest(const storage::bout_record& b) {
@@ -82,35 +97,133 @@ double live_service::interest(const storage::bout_record& b) {
   return sum;
 }
 
-void live_service::start(const storage::bout_record& b, frame_tape tape,
-                         std::function<void()> finish) {
-  broadcast_info info{b.id, b.spec.kind == storage::bout_kind::league, interest(b), live_view(b), "live", 1.0};
+void live_service::begin(const storage::bout_record& b, const std::string& start, int frames,
+                         std::optional<frame_tape> tape, std::function<void()> finish) {
+  const auto at = parse_utc(start).value_or(utc_now());
+  // The result is due with the last frame, wherever the bout is shown.
+  const auto due = std::chrono::steady_clock::now() + (at + frame_period * frames - utc_now());
+  auto shown = b;
+  shown.broadcast_start = start;
   std::shared_ptr<broadcast> cast;
-  bool stopping = false;
   {
     std::scoped_lock lock(mutex_);
-    stopping = stopped_;
-    if (!stopping) {
-      cast = std::make_shared<broadcast>(ioc_.get_executor(), std::move(info), std::move(tape),
-                                       [finish] { finish(); });
-      live_[b.id] = cast;
-      finishers_[b.id] = finish;
-      auto [first, last] = waiting_.equal_range(b.id);
-      for (auto it = first; it != last; ++it) {
-        if (auto v = it->second.first.lock()) cast->attach(v, it->second.second);
+    if (!stopped_) {
+      auto timer = std::make_shared<boost::asio::steady_timer>(ioc_, due);
+      finishers_[b.id] = {timer, finish};
+      timer->async_wait([this, id = b.id](const boost::system::error_code& ec) {
+        if (ec) return;
+        std::function<void()> f;
+        {
+          std::scoped_lock held(mutex_);
+          auto it = finishers_.find(id);
+          if (it == finishers_.end()) return;
+          f = std::move(it->second.finish);
+          finishers_.erase(it);
+        }
+        f();
+      });
+      // Shown already when a viewer's node adopted it from an earlier attempt
+      // of this bout (a requeued broadcast): that broadcast goes on.
+      if (tape && !live_.contains(b.id)) {
+        cast = show_locked(shown, std::make_shared<const frame_tape>(std::move(*tape)));
       }
-      waiting_.erase(first, last);
+      finish = nullptr;
     }
   }
-  if (stopping) {
-    // Nobody will watch: store the result now (outside the lock: storing it
-    // comes back through on_stored).
+  if (finish) {
+    // Stopping: nobody will watch, so the result is stored now (outside the
+    // lock: storing it comes back through on_stored).
     finish();
     return;
   }
+  if (cast) started(cast, start);
+}
+
+std::shared_ptr<broadcast> live_service::show_locked(const storage::bout_record& b,
+                                                     std::shared_ptr<const frame_tape> tape) {
+  broadcast_info info{b.id, b.spec.kind == storage::bout_kind::league, interest(b), live_view(b), "live", 1.0};
+  const auto id = b.id;
+  auto cast = std::make_shared<broadcast>(ioc_.get_executor(), std::move(info), std::move(tape),
+                                          [this, id] { await_result(id); });
+  live_[id] = cast;
+  auto [first, last] = waiting_.equal_range(id);
+  for (auto it = first; it != last; ++it) {
+    if (auto v = it->second.first.lock()) cast->attach(v, it->second.second);
+  }
+  waiting_.erase(first, last);
+  return cast;
+}
+
+void live_service::started(const std::shared_ptr<broadcast>& cast, const std::string& start) {
   stats_.add_live_bouts(1);
-  cast->start();
+  cast->start(parse_utc(start));
   tv_.broadcast_started();
+}
+
+void live_service::adopt(const storage::bout_record& b) {
+  if (!settings_.adopts_other_nodes || !b.broadcast_start || b.status != storage::bout_status::running) return;
+  {
+    std::scoped_lock lock(mutex_);
+    if (stopped_ || live_.contains(b.id) || adopting_.contains(b.id)) return;
+    if (static_cast<int>(live_.size() + adopting_.size()) >= settings_.max_live_bouts) {
+      spdlog::warn("bout {}: not shown here, {} broadcasts are (--max-live-bouts)", b.id, live_.size());
+      return;
+    }
+    adopting_.insert(b.id);
+  }
+  auto recorder = std::make_shared<tape_recorder>();
+  replays_.rehearse(b, recorder, [this, b, recorder](bouts::replay_outcome out) {
+    if (out.failure) {
+      std::scoped_lock lock(mutex_);
+      adopting_.erase(b.id);
+      // Its viewers wait on: they get the result, or a replay, once it is stored.
+      if (*out.failure != bouts::replay_failure::stopping) {
+        spdlog::warn("bout {}: cannot play it to show it here: {}", b.id, out.message);
+      }
+      return;
+    }
+    adopted(b, std::make_shared<const frame_tape>(recorder->take()));
+  });
+}
+
+void live_service::adopt_running() {
+  if (!settings_.adopts_other_nodes) return;
+  for (const auto& b : db_.read(storage::bouts::broadcasting, settings_.max_live_bouts)) adopt(b);
+}
+
+void live_service::adopted(const storage::bout_record& b, std::shared_ptr<const frame_tape> tape) {
+  // Stored while it was being played: its viewers had their replay.
+  const auto now = db_.read(storage::bouts::find, b.id);
+  std::shared_ptr<broadcast> cast;
+  {
+    std::scoped_lock lock(mutex_);
+    adopting_.erase(b.id);
+    if (stopped_ || live_.contains(b.id) || !now || now->status != storage::bout_status::running) return;
+    cast = show_locked(b, std::move(tape));
+  }
+  spdlog::debug("bout {}: shown here from its start {}", b.id, *b.broadcast_start);
+  started(cast, *b.broadcast_start);
+}
+
+void live_service::await_result(storage::row_id id) {
+  auto timer = std::make_shared<boost::asio::steady_timer>(ioc_, std::chrono::seconds(1));
+  timer->async_wait([this, id, timer](const boost::system::error_code& ec) {
+    if (ec) return;
+    {
+      std::scoped_lock lock(mutex_);
+      if (stopped_ || !live_.contains(id)) return;
+    }
+    std::optional<storage::bout_record> b;
+    try {
+      b = db_.read(storage::bouts::find, id);
+    } catch (const std::exception& e) {
+      spdlog::warn("bout {}: cannot look for its result: {}", id, e.what());
+    }
+    if (b && (b->status == storage::bout_status::done || b->status == storage::bout_status::failed)) {
+      return on_stored(*b);
+    }
+    await_result(id);
+  });
 }
 
 std::vector<std::pair<std::shared_ptr<viewer>, std::string>> live_service::take_waiters(
@@ -132,7 +245,6 @@ void live_service::on_stored(const storage::bout_record& b) {
     if (auto it = live_.find(b.id); it != live_.end()) {
       cast = it->second;
       live_.erase(it);
-      finishers_.erase(b.id);
     }
     waiters = take_waiters(b.id);
   }
@@ -153,7 +265,7 @@ void live_service::on_stored(const storage::bout_record& b) {
 }
 
 std::optional<live_service::viewer_ticket> live_service::admit() {
-  if (viewers_->fetch_add(1) >= limits_.max_viewers) {
+  if (viewers_->fetch_add(1) >= settings_.max_viewers) {
     viewers_->fetch_sub(1);
     return std::nullopt;
   }
@@ -183,6 +295,8 @@ void live_service::watch_bout(storage::row_id id, double speed, std::shared_ptr<
     if (!db_.write(storage::bouts::mark_live, id)) b = db_.read(storage::bouts::find, id);  // claimed meanwhile: read again
   }
   if (!b) return;
+  // Started on another node before this one heard of it (or it missed the news).
+  if (b->status == storage::bout_status::running && b->broadcast_start) adopt(*b);
   if (b->status == storage::bout_status::queued || b->status == storage::bout_status::running) {
     std::scoped_lock lock(mutex_);
     if (!live_.contains(id)) {
@@ -284,7 +398,7 @@ std::vector<std::shared_ptr<broadcast>> live_service::broadcasts() const {
 
 void live_service::stop() {
   std::map<storage::row_id, std::shared_ptr<broadcast>> casts;
-  std::map<storage::row_id, std::function<void()>> finishers;
+  std::map<storage::row_id, finisher> finishers;
   std::multimap<storage::row_id, std::pair<std::weak_ptr<viewer>, std::string>> waiting;
   {
     std::scoped_lock lock(mutex_);
@@ -297,7 +411,10 @@ void live_service::stop() {
     cast->abort(1001, "the server is stopping");
     stats_.add_live_bouts(-1);
   }
-  for (auto& [id, finish] : finishers) finish();
+  for (auto& [id, f] : finishers) {
+    f.timer->cancel();
+    f.finish();
+  }
   for (auto& [id, w] : waiting) {
     if (auto v = w.first.lock()) v->close(1001, "the server is stopping");
   }

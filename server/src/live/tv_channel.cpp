@@ -91,6 +91,11 @@ bool tv_channel::choose() {
     }
     return false;
   }
+  try {
+    live_.adopt_running();
+  } catch (const std::exception& e) {
+    spdlog::warn("tv: {}", e.what());
+  }
   if (!requested_) {
     try {
       if (auto best = db_.read(storage::bouts::best_queued_for_tv); best && db_.write(storage::bouts::mark_live, best->id)) {

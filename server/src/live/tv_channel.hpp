@@ -4,7 +4,10 @@
 // stay, and the channel attaches them to the next.
 //
 // All state is on the channel's strand. It looks again once a second while
-// it has nothing to show, and at once when a broadcast starts or ends.
+// it has nothing to show, and at once when a broadcast starts or ends. On a
+// fleet every api node shows every broadcast (live_service adopts them), so
+// every node's TV makes the same choice; an idle look also adopts any
+// broadcast this node missed the news of.
 #pragma once
 
 #include <memory>

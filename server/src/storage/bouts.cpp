@@ -13,7 +13,7 @@ constexpr char bout_select[] =
     "b.ruleset, b.seconds, b.left_dir, b.right_dir, b.requested_by, b.status, b.attempts, "
     "b.created, b.started, b.finished, b.engine_version, b.score, b.winner, b.frames, "
     "b.contact_frame, b.contact_x, b.trajectory_hash, b.left_inverted, b.left_mirrored, "
-    "b.right_inverted, b.right_mirrored, b.tunnelled, b.error, b.live "
+    "b.right_inverted, b.right_mirrored, b.tunnelled, b.error, b.live, b.broadcast_start "
     "FROM bouts b JOIN models l ON l.id = b.left_id JOIN models r ON r.id = b.right_id ";
 
 bout_record read_bout(const sql::row& q) {
@@ -56,6 +56,7 @@ bout_record read_bout(const sql::row& q) {
   }
   b.error = q.opt_text(31);
   b.spec.live = q.int64(32) != 0;
+  b.broadcast_start = q.opt_text(33);
   return b;
 }
 
@@ -170,6 +171,23 @@ int renew_leases(sql::transaction& t, const std::string& holder, const std::stri
 
 bool mark_live(sql::transaction& t, row_id id) {
   return t.run("UPDATE bouts SET live = 1 WHERE id = ? AND status = 'queued'", {id}).changes > 0;
+}
+
+std::optional<std::string> start_broadcast(sql::transaction& t, row_id id, const std::string& holder,
+                                           const std::string& now) {
+  const auto r = t.run(
+      "UPDATE bouts SET broadcast_start = COALESCE(broadcast_start, ?) WHERE id = ? AND status = 'running' "
+      "AND lease_holder = ? AND live = 1 RETURNING broadcast_start",
+      {now, id, holder});
+  if (r.empty()) return std::nullopt;
+  return r.front().text(0);
+}
+
+std::vector<bout_record> broadcasting(sql::transaction& t, int limit) {
+  static constexpr auto running = join(bout_select,
+                                       "WHERE b.status = 'running' AND b.broadcast_start IS NOT NULL "
+                                       "ORDER BY b.id LIMIT ?");
+  return read_bouts(t.run(running, {std::int64_t{limit}}));
 }
 
 std::optional<bout_record> best_queued_for_tv(sql::transaction& t) {

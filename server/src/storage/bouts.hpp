@@ -73,6 +73,13 @@ std::optional<bout_record> claim_next(sql::transaction& t, bool live_ok, const l
 int renew_leases(sql::transaction& t, const std::string& holder, const std::string& deadline);
 // Asks for a queued bout to be broadcast. False if it is no longer queued.
 bool mark_live(sql::transaction& t, row_id id);
+// A broadcast's start, from the holder of the running live bout: `now`, or
+// the start it already has (a requeued broadcast resumes, it does not start
+// over). Nothing when `holder` no longer holds it.
+std::optional<std::string> start_broadcast(sql::transaction& t, row_id id, const std::string& holder,
+                                           const std::string& now);
+// Running bouts whose broadcast has started, by id; at most `limit`.
+std::vector<bout_record> broadcasting(sql::transaction& t, int limit);
 // The queued ladder or placement bout of the highest combined rating.
 std::optional<bout_record> best_queued_for_tv(sql::transaction& t);
 

@@ -99,6 +99,9 @@ struct bout_record {
   std::optional<std::string> engine_version;
   std::optional<stored_result> result;
   std::optional<std::string> error;
+  // A broadcast bout's: when its frames began to go out, on every node
+  // (live/live_service.hpp). Nothing until its holder starts the broadcast.
+  std::optional<std::string> broadcast_start;
 };
 
 struct match_record {

@@ -1,12 +1,13 @@
 // A fleet on one PostgreSQL database, as separate server processes: two api
 // nodes and two workers (docs/scale.md), with the ladder and a league running.
-// Workers serve only their ops endpoints; the api nodes, which play nothing,
-// see what the workers store through relayed events; a worker killed with
-// kill -9 mid-bout loses nothing, since its bouts' leases end and the other
-// worker plays them; the league completes; no bout is stored twice. A viewer
-// whose api node is killed mid-broadcast reconnects to the other api node,
-// which plays the bout itself from the stored start, and sees it through to
-// the stored result. PostgreSQL only (a SQLite file is one process's).
+// Workers serve only their ops endpoints; the api nodes, which play nothing
+// queued, see what the workers store through relayed events. An api node
+// killed with kill -9 mid-broadcast leaves its viewer to reconnect to the
+// other, which plays the bout itself from the stored start and shows it
+// through to the stored result. A worker killed mid-bout loses nothing: its
+// bouts' leases end and the other worker plays them. The league completes;
+// no bout is stored twice; a new api node shows the same ladder.
+// PostgreSQL only (a SQLite file is one process's).
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -44,120 +45,6 @@ long done_bouts(unsigned short port) {
 std::vector<std::string> with(std::vector<std::string> args, const std::vector<std::string>& more) {
   args.insert(args.end(), more.begin(), more.end());
   return args;
-}
-
-TEST(Fleet, TwoApiNodesAndTwoWorkersRunTheLadderAndALeagueAndAKilledWorkerLosesNothing) {
-  if (!testing_postgres()) GTEST_SKIP() << "a fleet needs PostgreSQL (SODASUMO_TEST_POSTGRES)";
-  temp_dir dir;
-  const auto db = dir.path() / "fleet.db";
-  // Long ladder bouts (600 s, some hundred ms of play), so a kill lands inside one.
-  const std::vector<std::string> common = {"--seconds", "600", "--placement-matches", "2", "--lease-seconds", "3",
-                                           "--min-round-interval", "0"};
-  server_process api1(db, with(common, {"--role", "api", "--node-name", "api-1"}));
-  server_process api2(db, with(common, {"--role", "api", "--node-name", "api-2"}));
-  auto w1 = std::make_unique<server_process>(db, with(common, {"--role", "worker", "--workers", "1",
-                                                               "--node-name", "worker-1"}));
-  server_process w2(db, with(common, {"--role", "worker", "--workers", "1", "--node-name", "worker-2"}));
-
-  // A worker answers its orchestrator only.
-  const auto refused = http_get(w2.port(), "/api/ladder");
-  EXPECT_EQ(refused.status, 404u);
-  EXPECT_EQ(refused.json()["error"]["code"], "worker_node") << refused.body;
-  EXPECT_EQ(http_get(w2.port(), "/healthz").status, 200u);
-
-  // Models uploaded on one api node; a league made and entered on the other.
-  const auto token = register_account(api1.port(), "alice");
-  std::vector<long long> models;
-  for (const char* name : {"inchworm", "caterpillar", "bulldozer", "jelly_blob", "crab_scuttler", "big_wheel"}) {
-    const auto r = upload(api1.port(), token, read_text(project_model_path(name)), name);
-    ASSERT_EQ(r.status, 201u) << r.body;
-    models.push_back(r.json()["id"].get<long long>());
-  }
-  const auto start = std::chrono::floor<std::chrono::milliseconds>(std::chrono::system_clock::now()) +
-                     std::chrono::seconds(3);
-  const auto made = http_post(api2.port(), "/api/leagues",
-                              nlohmann::json{{"name", "fleet"}, {"seconds", 2}, {"round_interval", 2},
-                                             {"start_at", soda::server::format_utc(start)}}
-                                  .dump(),
-                              bearer(token));
-  ASSERT_EQ(made.status, 201u) << made.body;
-  const auto league = "/api/leagues/" + std::to_string(made.json()["id"].get<long long>());
-  for (std::size_t i = 0; i < 4; ++i) {
-    ASSERT_EQ(http_post(api2.port(), league + "/entries", nlohmann::json{{"model_id", models[i]}}.dump(),
-                        bearer(token))
-                  .status,
-              201u);
-  }
-
-  // Both workers play (one matchmaker books for both); the api nodes play nothing.
-  ASSERT_TRUE(wait_for([&] { return done_bouts(w1->port()) >= 2 && done_bouts(w2.port()) >= 2; }, 120))
-      << api1.log();
-  EXPECT_EQ(done_bouts(api1.port()) + done_bouts(api2.port()), 0);
-
-  // Kill worker-1 while it holds a bout.
-  const std::string held_by_w1 = "SELECT count(*) FROM bouts WHERE status = 'running' AND lease_holder LIKE 'worker-1/%'";
-  ASSERT_TRUE(wait_for([&] { return fleet_count(db, held_by_w1) > 0; }, 120));
-  w1->kill(SIGKILL);
-  EXPECT_EQ(w1->wait(), 128 + SIGKILL);
-  std::set<std::int64_t> interrupted;
-  for (const auto& r :
-       open_raw(db)->run("SELECT id FROM bouts WHERE status = 'running' AND lease_holder LIKE 'worker-1/%'").rows) {
-    interrupted.insert(r.int64(0));
-  }
-  ASSERT_FALSE(interrupted.empty()) << "the kill landed between two bouts";
-  w1.reset();
-  // Its bouts come back when their leases end, and worker-2 plays them.
-  for (const auto id : interrupted) {
-    const auto done = "SELECT count(*) FROM bouts WHERE status = 'done' AND id = " + std::to_string(id);
-    EXPECT_TRUE(wait_for([&] { return fleet_count(db, done) == 1; }, 60)) << "bout " << id;
-    EXPECT_EQ(fleet_count(db, "SELECT attempts FROM bouts WHERE id = " + std::to_string(id)), 2);
-  }
-
-  // A challenge asked of an api node is played by the worker left.
-  const auto asked = http_post(api1.port(), "/api/bouts",
-                               nlohmann::json{{"left", models[4]}, {"right", models[5]}, {"seconds", 5}}.dump(),
-                               bearer(token));
-  ASSERT_EQ(asked.status, 202u) << asked.body;
-  const auto bout = "/api/bouts/" + std::to_string(asked.json()["id"].get<long long>());
-  EXPECT_TRUE(wait_for([&] { return http_get(api2.port(), bout).json()["status"] == "done"; }, 60));
-
-  // The league completes: every fixture played once, whoever played it.
-  ASSERT_TRUE(wait_for([&] { return http_get(api1.port(), league).json()["status"] == "done"; }, 240))
-      << http_get(api1.port(), league).body;
-  for (const auto& standing : http_get(api2.port(), league).json()["standings"]) EXPECT_EQ(standing["played"], 6);
-  EXPECT_EQ(fleet_count(db, "SELECT count(DISTINCT bout_id) FROM league_fixtures"), 12);
-  EXPECT_EQ(fleet_count(db, "SELECT count(*) FROM bouts WHERE kind = 'league' AND status = 'done'"), 12);
-  EXPECT_EQ(fleet_count(db, "SELECT count(*) FROM bouts WHERE kind = 'league'"), 12);
-
-  // Each api node's ladder shows what the workers stored: every done match
-  // counted once for each of its two models.
-  w2.kill(SIGTERM);
-  EXPECT_EQ(w2.wait(), 0);
-  const auto done_matches = fleet_count(db, "SELECT count(*) FROM matches WHERE status = 'done'");
-  EXPECT_GT(done_matches, 0);
-  for (auto* api : {&api1, &api2}) {
-    long shown = 0;
-    EXPECT_TRUE(wait_for(
-        [&] {
-          shown = 0;
-          const auto body = http_get(api->port(), "/api/ladder?limit=50").json();
-          for (const auto& m : body["ladder"]) shown += m["matches"].get<long>();
-          return shown == 2 * done_matches;
-        },
-        30))
-        << shown << " model matches shown, " << done_matches << " matches done";
-    api->kill(SIGTERM);
-    EXPECT_EQ(api->wait(), 0);
-  }
-
-  // Nothing running, nothing stored twice.
-  EXPECT_EQ(fleet_count(db, "SELECT count(*) FROM bouts WHERE status = 'running'"), 0);
-  EXPECT_EQ(fleet_count(db, "SELECT count(*) FROM matches m WHERE status = 'done' AND "
-                            "(SELECT count(*) FROM bouts b WHERE b.match_id = m.id AND b.status = 'done') <> 2"),
-            0);
-  EXPECT_EQ(fleet_count(db, "SELECT count(*) FROM (SELECT pairing_id FROM matches WHERE status = 'done' "
-                            "GROUP BY pairing_id HAVING count(*) > 1) AS twice"),
-            0);
 }
 
 // What a viewer saw of a bout: its `bout` message, the first and last frame
@@ -202,6 +89,159 @@ void view(ws_viewer& v, viewed& seen, std::optional<int> stop_after = std::nullo
     seen.last_frame = seen.decoder.frame();
     if (stop_after && seen.frame_records >= *stop_after) return;
   }
+}
+
+TEST(Fleet, TwoApiNodesAndTwoWorkersRunTheLadderAndALeagueThroughAKilledWorkerAndApiNode) {
+  if (!testing_postgres()) GTEST_SKIP() << "a fleet needs PostgreSQL (SODASUMO_TEST_POSTGRES)";
+  temp_dir dir;
+  const auto db = dir.path() / "fleet.db";
+  // Long ladder bouts (600 s, some hundred ms of play), so a kill lands inside one.
+  const std::vector<std::string> common = {"--seconds", "600", "--placement-matches", "2", "--lease-seconds", "3",
+                                           "--min-round-interval", "0"};
+  auto api1 = std::make_unique<server_process>(db, with(common, {"--role", "api", "--node-name", "api-1"}));
+  server_process api2(db, with(common, {"--role", "api", "--node-name", "api-2"}));
+  auto w1 = std::make_unique<server_process>(db, with(common, {"--role", "worker", "--workers", "1",
+                                                               "--node-name", "worker-1"}));
+  server_process w2(db, with(common, {"--role", "worker", "--workers", "1", "--node-name", "worker-2"}));
+
+  // A worker answers its orchestrator only.
+  const auto refused = http_get(w2.port(), "/api/ladder");
+  EXPECT_EQ(refused.status, 404u);
+  EXPECT_EQ(refused.json()["error"]["code"], "worker_node") << refused.body;
+  EXPECT_EQ(http_get(w2.port(), "/healthz").status, 200u);
+
+  // Models uploaded on one api node; a league made and entered on the other.
+  const auto token = register_account(api1->port(), "alice");
+  std::vector<long long> models;
+  for (const char* name : {"inchworm", "caterpillar", "bulldozer", "jelly_blob", "crab_scuttler", "big_wheel"}) {
+    const auto r = upload(api1->port(), token, read_text(project_model_path(name)), name);
+    ASSERT_EQ(r.status, 201u) << r.body;
+    models.push_back(r.json()["id"].get<long long>());
+  }
+  const auto start = std::chrono::floor<std::chrono::milliseconds>(std::chrono::system_clock::now()) +
+                     std::chrono::seconds(3);
+  const auto made = http_post(api2.port(), "/api/leagues",
+                              nlohmann::json{{"name", "fleet"}, {"seconds", 2}, {"round_interval", 2},
+                                             {"start_at", soda::server::format_utc(start)}}
+                                  .dump(),
+                              bearer(token));
+  ASSERT_EQ(made.status, 201u) << made.body;
+  const auto league = "/api/leagues/" + std::to_string(made.json()["id"].get<long long>());
+  for (std::size_t i = 0; i < 4; ++i) {
+    ASSERT_EQ(http_post(api2.port(), league + "/entries", nlohmann::json{{"model_id", models[i]}}.dump(),
+                        bearer(token))
+                  .status,
+              201u);
+  }
+
+  // Both workers play (one matchmaker books for both); the api nodes play nothing.
+  ASSERT_TRUE(wait_for([&] { return done_bouts(w1->port()) >= 2 && done_bouts(w2.port()) >= 2; }, 120))
+      << api1->log();
+  EXPECT_EQ(done_bouts(api1->port()) + done_bouts(api2.port()), 0);
+
+  // Kill api-1 while its viewer watches a league bout's broadcast, just begun;
+  // the viewer reconnects to api-2 and sees it through to the stored result.
+  std::string league_bout;
+  ASSERT_TRUE(wait_for(
+      [&] {
+        const auto r = open_raw(db)->run(
+            "SELECT id, broadcast_start FROM bouts WHERE kind = 'league' AND status = 'running' AND "
+            "broadcast_start IS NOT NULL ORDER BY broadcast_start DESC LIMIT 1");
+        if (r.empty()) return false;
+        const auto began = soda::server::parse_utc(r.front().text(1));
+        if (!began || std::chrono::system_clock::now() - *began > std::chrono::milliseconds(400)) return false;
+        league_bout = std::to_string(r.front().int64(0));
+        return true;
+      },
+      120))
+      << api1->log();
+  viewed on_api1, on_api2;
+  {
+    ws_viewer v(api1->port(), "/api/bouts/" + league_bout + "/live");
+    view(v, on_api1, 10);
+  }
+  ASSERT_EQ(on_api1.frame_records, 10) << on_api1.error;
+  EXPECT_EQ((*on_api1.hello)["mode"], "live");
+  api1->kill(SIGKILL);
+  EXPECT_EQ(api1->wait(), 128 + SIGKILL);
+  api1.reset();
+  {
+    ws_viewer v(api2.port(), "/api/bouts/" + league_bout + "/live");
+    view(v, on_api2);
+  }
+  ASSERT_TRUE(on_api2.result.has_value()) << on_api2.error << api2.log();
+  EXPECT_EQ((*on_api2.hello)["mode"], "live");
+  EXPECT_TRUE(on_api2.trailer);
+  const auto league_result = http_get(api2.port(), "/api/bouts/" + league_bout).json();
+  EXPECT_EQ((*on_api2.result)["bout"]["result"], league_result["result"]);
+  EXPECT_EQ(on_api2.last_frame, league_result["result"]["frames"]);
+
+  // Kill worker-1 while it holds a bout.
+  const std::string held_by_w1 = "SELECT count(*) FROM bouts WHERE status = 'running' AND lease_holder LIKE 'worker-1/%'";
+  ASSERT_TRUE(wait_for([&] { return fleet_count(db, held_by_w1) > 0; }, 120));
+  w1->kill(SIGKILL);
+  EXPECT_EQ(w1->wait(), 128 + SIGKILL);
+  std::set<std::int64_t> interrupted;
+  for (const auto& r :
+       open_raw(db)->run("SELECT id FROM bouts WHERE status = 'running' AND lease_holder LIKE 'worker-1/%'").rows) {
+    interrupted.insert(r.int64(0));
+  }
+  ASSERT_FALSE(interrupted.empty()) << "the kill landed between two bouts";
+  w1.reset();
+  // Its bouts come back when their leases end, and worker-2 plays them.
+  for (const auto id : interrupted) {
+    const auto done = "SELECT count(*) FROM bouts WHERE status = 'done' AND id = " + std::to_string(id);
+    EXPECT_TRUE(wait_for([&] { return fleet_count(db, done) == 1; }, 60)) << "bout " << id;
+    EXPECT_EQ(fleet_count(db, "SELECT attempts FROM bouts WHERE id = " + std::to_string(id)), 2);
+  }
+
+  // A challenge asked of an api node is played by the worker left.
+  const auto asked = http_post(api2.port(), "/api/bouts",
+                               nlohmann::json{{"left", models[4]}, {"right", models[5]}, {"seconds", 5}}.dump(),
+                               bearer(token));
+  ASSERT_EQ(asked.status, 202u) << asked.body;
+  const auto bout = "/api/bouts/" + std::to_string(asked.json()["id"].get<long long>());
+  EXPECT_TRUE(wait_for([&] { return http_get(api2.port(), bout).json()["status"] == "done"; }, 60));
+
+  // The league completes: every fixture played once, whoever played it.
+  ASSERT_TRUE(wait_for([&] { return http_get(api2.port(), league).json()["status"] == "done"; }, 240))
+      << http_get(api2.port(), league).body;
+  for (const auto& standing : http_get(api2.port(), league).json()["standings"]) EXPECT_EQ(standing["played"], 6);
+  EXPECT_EQ(fleet_count(db, "SELECT count(DISTINCT bout_id) FROM league_fixtures"), 12);
+  EXPECT_EQ(fleet_count(db, "SELECT count(*) FROM bouts WHERE kind = 'league' AND status = 'done'"), 12);
+  EXPECT_EQ(fleet_count(db, "SELECT count(*) FROM bouts WHERE kind = 'league'"), 12);
+
+  // Each api node's ladder shows what the workers stored: every done match
+  // counted once for each of its two models.
+  w2.kill(SIGTERM);
+  EXPECT_EQ(w2.wait(), 0);
+  const auto done_matches = fleet_count(db, "SELECT count(*) FROM matches WHERE status = 'done'");
+  EXPECT_GT(done_matches, 0);
+  // A new api node (api-1's replacement) shows the same ladder as api-2.
+  server_process api3(db, with(common, {"--role", "api", "--node-name", "api-3"}));
+  for (auto* api : {&api2, &api3}) {
+    long shown = 0;
+    EXPECT_TRUE(wait_for(
+        [&] {
+          shown = 0;
+          const auto body = http_get(api->port(), "/api/ladder?limit=50").json();
+          for (const auto& m : body["ladder"]) shown += m["matches"].get<long>();
+          return shown == 2 * done_matches;
+        },
+        30))
+        << shown << " model matches shown, " << done_matches << " matches done";
+    api->kill(SIGTERM);
+    EXPECT_EQ(api->wait(), 0);
+  }
+
+  // Nothing running, nothing stored twice.
+  EXPECT_EQ(fleet_count(db, "SELECT count(*) FROM bouts WHERE status = 'running'"), 0);
+  EXPECT_EQ(fleet_count(db, "SELECT count(*) FROM matches m WHERE status = 'done' AND "
+                            "(SELECT count(*) FROM bouts b WHERE b.match_id = m.id AND b.status = 'done') <> 2"),
+            0);
+  EXPECT_EQ(fleet_count(db, "SELECT count(*) FROM (SELECT pairing_id FROM matches WHERE status = 'done' "
+                            "GROUP BY pairing_id HAVING count(*) > 1) AS twice"),
+            0);
 }
 
 TEST(Fleet, AViewerWhoseApiNodeDiesMidBroadcastSeesItThroughOnTheOther) {

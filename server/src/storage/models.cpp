@@ -174,11 +174,29 @@ std::vector<ladder_model> active(sql::transaction& t) {
 }
 
 void write_fit(sql::transaction& t, std::span<const model_fit> models) {
-  for (const auto& m : models) {
-    t.run("UPDATE models SET rating = ?, deviation = ?, matches = ?, wins = ?, draws = ?, "
-          "losses = ?, stale_facts = ? WHERE id = ?",
-          {m.rating, m.uncertainty, std::int64_t{m.facts}, std::int64_t{m.wins}, std::int64_t{m.draws},
-           std::int64_t{m.losses}, std::int64_t{m.stale_facts}, m.id});
+  // One statement per chunk rather than per model: a refit writes every
+  // model, and on a fleet each statement is a round trip to the database.
+  // The casts type the VALUES for PostgreSQL; SQLite reads them as affinities.
+  constexpr std::size_t chunk = 500;  // 8 parameters each, well inside both engines' limits
+  constexpr std::string_view row = "(CAST(? AS BIGINT), CAST(? AS DOUBLE PRECISION), CAST(? AS DOUBLE PRECISION), "
+                                   "CAST(? AS BIGINT), CAST(? AS BIGINT), CAST(? AS BIGINT), CAST(? AS BIGINT), "
+                                   "CAST(? AS BIGINT))";
+  for (std::size_t from = 0; from < models.size(); from += chunk) {
+    const auto part = models.subspan(from, std::min(chunk, models.size() - from));
+    std::string statement = "WITH v(id, rating, deviation, matches, wins, draws, losses, stale_facts) AS (VALUES ";
+    std::vector<sql::value> params;
+    params.reserve(part.size() * 8);
+    for (std::size_t i = 0; i < part.size(); ++i) {
+      const auto& m = part[i];
+      if (i > 0) statement += ", ";
+      statement += row;
+      params.insert(params.end(), {m.id, m.rating, m.uncertainty, std::int64_t{m.facts}, std::int64_t{m.wins},
+                                   std::int64_t{m.draws}, std::int64_t{m.losses}, std::int64_t{m.stale_facts}});
+    }
+    statement +=
+        ") UPDATE models SET rating = v.rating, deviation = v.deviation, matches = v.matches, wins = v.wins, "
+        "draws = v.draws, losses = v.losses, stale_facts = v.stale_facts FROM v WHERE models.id = v.id";
+    t.run(statement, params);
   }
 }
 

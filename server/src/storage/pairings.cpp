@@ -1,5 +1,9 @@
 #include "storage/pairings.hpp"
 
+#include <algorithm>
+#include <string>
+#include <vector>
+
 #include "storage/values.hpp"
 
 namespace soda::server::storage::pairings {
@@ -230,10 +234,20 @@ int void_matches_of_stale_bookings(sql::transaction& t, const std::string& engin
 }
 
 void add_history(sql::transaction& t, std::span<const rating_point> points) {
-  for (const auto& p : points) {
-    t.run("INSERT INTO rating_history(model_id, match_id, rating, uncertainty) VALUES (?, ?, ?, ?) "
-          "ON CONFLICT(model_id, match_id) DO NOTHING",
-          {p.model_id, p.match_id, p.rating, p.uncertainty});
+  // One statement per chunk, as models::write_fit.
+  constexpr std::size_t chunk = 1000;  // 4 parameters each
+  for (std::size_t from = 0; from < points.size(); from += chunk) {
+    const auto part = points.subspan(from, std::min(chunk, points.size() - from));
+    std::string statement = "INSERT INTO rating_history(model_id, match_id, rating, uncertainty) VALUES ";
+    std::vector<sql::value> params;
+    params.reserve(part.size() * 4);
+    for (std::size_t i = 0; i < part.size(); ++i) {
+      if (i > 0) statement += ", ";
+      statement += "(?, ?, ?, ?)";
+      params.insert(params.end(), {part[i].model_id, part[i].match_id, part[i].rating, part[i].uncertainty});
+    }
+    statement += " ON CONFLICT(model_id, match_id) DO NOTHING";
+    t.run(statement, params);
   }
 }
 

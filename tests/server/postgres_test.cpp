@@ -110,6 +110,29 @@ TEST_F(PostgresTest, AQuestionMarkInAStringIsNotAParameter) {
   EXPECT_THROW(c->run("SELECT ?", two), sql::error);
 }
 
+// Prepared per session and per parameter signature: the same text with a
+// NULL, then an integer, then text, gives each its own answer; past the
+// cache's capacity the oldest are deallocated and prepared again when used.
+TEST_F(PostgresTest, PreparedStatementsFollowTheirParametersAndOutliveTheirCache) {
+  auto c = connect();
+  const auto coalesce = [&](const sql::value& v) {
+    const sql::value p[] = {v};
+    return c->run("SELECT COALESCE(?, 7)", p).front().real(0);
+  };
+  // Prepared with NULL, the parameter is inferred as an integer; a double
+  // then needs a statement of its own, or "2.5" would be refused.
+  EXPECT_EQ(coalesce(std::monostate{}), 7);
+  EXPECT_EQ(coalesce(2.5), 2.5);
+  EXPECT_EQ(coalesce(std::int64_t{3}), 3);
+  for (std::size_t i = 0; i < sql::postgres_connection::prepared_capacity + 10; ++i) {
+    const sql::value p[] = {static_cast<std::int64_t>(i)};
+    EXPECT_EQ(c->run("SELECT ? + " + std::to_string(i), p).front().int64(0), static_cast<std::int64_t>(2 * i));
+  }
+  EXPECT_EQ(coalesce(2.5), 2.5);  // deallocated long ago: prepared again
+  EXPECT_EQ(c->run("SELECT count(*) FROM pg_prepared_statements").front().int64(0),
+            static_cast<std::int64_t>(sql::postgres_connection::prepared_capacity));
+}
+
 // A migrated schema with one account and two models, as the queue needs.
 std::unique_ptr<sql::postgres_connection> migrated(const soda::test::postgres_fixture& f) {
   auto c = f.connect();

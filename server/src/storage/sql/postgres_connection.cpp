@@ -162,24 +162,32 @@ result postgres_connection::run(std::string_view statement, std::span<const valu
   std::vector<std::string> texts(n);
   std::vector<const char*> values(n, nullptr);
   std::vector<int> lengths(n, 0), formats(n, 0);
+  // The statement and its parameter signature: one prepared statement each.
+  std::string key = numbered.text;
+  key.push_back('\0');
   for (std::size_t i = 0; i < n; ++i) {
     if (const auto* v = std::get_if<std::int64_t>(&params[i])) {
       types[i] = int8_oid;
       texts[i] = std::to_string(*v);
       values[i] = texts[i].c_str();
+      key.push_back('i');
     } else if (const auto* d = std::get_if<double>(&params[i])) {
       types[i] = float8_oid;
       texts[i] = format_double(*d);
       values[i] = texts[i].c_str();
+      key.push_back('d');
     } else if (const auto* s = std::get_if<std::string>(&params[i])) {
       values[i] = s->data();
       lengths[i] = static_cast<int>(s->size());
       formats[i] = 1;
+      key.push_back('s');
+    } else {
+      key.push_back('n');
     }
   }
-  result_ptr res = checked(conn_, PQexecParams(conn_, numbered.text.c_str(), static_cast<int>(n),
-                                               types.data(), values.data(), lengths.data(),
-                                               formats.data(), 0));
+  const auto& name = prepared(key, numbered.text, types);
+  result_ptr res = checked(conn_, PQexecPrepared(conn_, name.c_str(), static_cast<int>(n), values.data(),
+                                                 lengths.data(), formats.data(), 0));
   result out;
   const int rows = PQntuples(res.get()), columns = PQnfields(res.get());
   std::vector<Oid> column_types(static_cast<std::size_t>(columns));
@@ -202,6 +210,24 @@ result postgres_connection::run(std::string_view statement, std::span<const valu
   const char* tuples = PQcmdTuples(res.get());
   if (tuples && *tuples) out.changes = parse_number<std::int64_t>(tuples, "a row count");
   return out;
+}
+
+const std::string& postgres_connection::prepared(const std::string& key, const std::string& text,
+                                                 std::span<const Oid> types) {
+  if (auto it = prepared_.find(key); it != prepared_.end()) {
+    recent_.splice(recent_.begin(), recent_, it->second.use);
+    return it->second.name;
+  }
+  if (prepared_.size() >= prepared_capacity) {
+    const auto oldest = prepared_.find(recent_.back());
+    checked(conn_, PQexec(conn_, ("DEALLOCATE " + oldest->second.name).c_str()));
+    prepared_.erase(oldest);
+    recent_.pop_back();
+  }
+  std::string name = "soda_" + std::to_string(next_name_++);
+  checked(conn_, PQprepare(conn_, name.c_str(), text.c_str(), static_cast<int>(types.size()), types.data()));
+  recent_.push_front(key);
+  return prepared_.emplace(key, prepared_statement{std::move(name), recent_.begin()}).first->second.name;
 }
 
 void postgres_connection::run_script(std::string_view statements) {

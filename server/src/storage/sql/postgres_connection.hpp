@@ -1,7 +1,12 @@
 // libpq behind the seam (sql/connection.hpp): one PostgreSQL session.
 //
-// Statements go out with the extended protocol (PQexecParams), so a value is
-// never spliced into SQL text. Parameters: an integer is sent as int8 text, a
+// Statements go out with the extended protocol, so a value is never spliced
+// into SQL text. Each session prepares the statements it runs (PQprepare once,
+// then PQexecPrepared) and keeps the last `prepared_capacity` of them: the
+// server parses and plans a statement once per session rather than at every
+// run, which is most of what a short statement costs it. A statement is
+// prepared per parameter signature (which are NULL, integer, double, text),
+// since the types are fixed when it is prepared. Parameters: an integer is sent as int8 text, a
 // double as float8 in its shortest round-trip text (bit-exact, also -0.0,
 // infinities and NaN), a string as its bytes (binary format of whatever type
 // the server infers, so TEXT and BYTEA columns both take it), NULL as NULL.
@@ -24,8 +29,12 @@
 // Threading: one thread at a time, like every sql::connection.
 #pragma once
 
+#include <cstdint>
+#include <list>
 #include <memory>
+#include <span>
 #include <string>
+#include <unordered_map>
 
 #include "storage/sql/connection.hpp"
 
@@ -55,8 +64,22 @@ class postgres_connection final : public connection {
   // the socket itself.
   pg_conn* native() const { return conn_; }
 
+  static constexpr std::size_t prepared_capacity = 128;
+
  private:
+  // The server-side name of `key`'s prepared statement, preparing it first
+  // (and deallocating the least recently used one when full).
+  // `types` are libpq's Oids (unsigned int).
+  const std::string& prepared(const std::string& key, const std::string& text, std::span<const unsigned> types);
+
   pg_conn* conn_ = nullptr;
+  struct prepared_statement {
+    std::string name;
+    std::list<std::string>::iterator use;
+  };
+  std::unordered_map<std::string, prepared_statement> prepared_;
+  std::list<std::string> recent_;  // keys, most recently used first
+  std::uint64_t next_name_ = 0;
 };
 
 std::unique_ptr<connection> open_postgres(const std::string& url);

@@ -102,9 +102,13 @@ void live_service::begin(const storage::bout_record& b, const std::string& start
   const auto at = parse_utc(start).value_or(utc_now());
   // The result is due with the last frame, wherever the bout is shown.
   const auto due = std::chrono::steady_clock::now() + (at + frame_period * frames - utc_now());
-  auto shown = b;
-  shown.broadcast_start = start;
   std::shared_ptr<broadcast> cast;
+  if (tape) {
+    auto shown = b;
+    shown.broadcast_start = start;
+    cast = make_cast(shown, std::make_shared<const frame_tape>(std::move(*tape)));
+  }
+  bool shown_here = false;
   {
     std::scoped_lock lock(mutex_);
     if (!stopped_) {
@@ -124,8 +128,9 @@ void live_service::begin(const storage::bout_record& b, const std::string& start
       });
       // Shown already when a viewer's node adopted it from an earlier attempt
       // of this bout (a requeued broadcast): that broadcast goes on.
-      if (tape && !live_.contains(b.id)) {
-        cast = show_locked(shown, std::make_shared<const frame_tape>(std::move(*tape)));
+      if (cast && !live_.contains(b.id)) {
+        show_locked(cast);
+        shown_here = true;
       }
       finish = nullptr;
     }
@@ -136,22 +141,25 @@ void live_service::begin(const storage::bout_record& b, const std::string& start
     finish();
     return;
   }
-  if (cast) started(cast, start);
+  if (shown_here) started(cast, start);
 }
 
-std::shared_ptr<broadcast> live_service::show_locked(const storage::bout_record& b,
-                                                     std::shared_ptr<const frame_tape> tape) {
+std::shared_ptr<broadcast> live_service::make_cast(const storage::bout_record& b,
+                                                   std::shared_ptr<const frame_tape> tape) {
   broadcast_info info{b.id, b.spec.kind == storage::bout_kind::league, interest(b), live_view(b), "live", 1.0};
   const auto id = b.id;
-  auto cast = std::make_shared<broadcast>(ioc_.get_executor(), std::move(info), std::move(tape),
-                                          [this, id] { await_result(id); });
+  return std::make_shared<broadcast>(ioc_.get_executor(), std::move(info), std::move(tape),
+                                     [this, id] { await_result(id); });
+}
+
+void live_service::show_locked(const std::shared_ptr<broadcast>& cast) {
+  const auto id = cast->info().bout_id;
   live_[id] = cast;
   auto [first, last] = waiting_.equal_range(id);
   for (auto it = first; it != last; ++it) {
     if (auto v = it->second.first.lock()) cast->attach(v, it->second.second);
   }
   waiting_.erase(first, last);
-  return cast;
 }
 
 void live_service::started(const std::shared_ptr<broadcast>& cast, const std::string& start) {
@@ -194,12 +202,12 @@ void live_service::adopt_running() {
 void live_service::adopted(const storage::bout_record& b, std::shared_ptr<const frame_tape> tape) {
   // Stored while it was being played: its viewers had their replay.
   const auto now = db_.read(storage::bouts::find, b.id);
-  std::shared_ptr<broadcast> cast;
+  auto cast = make_cast(b, std::move(tape));
   {
     std::scoped_lock lock(mutex_);
     adopting_.erase(b.id);
     if (stopped_ || live_.contains(b.id) || !now || now->status != storage::bout_status::running) return;
-    cast = show_locked(b, std::move(tape));
+    show_locked(cast);
   }
   spdlog::debug("bout {}: shown here from its start {}", b.id, *b.broadcast_start);
   started(cast, *b.broadcast_start);

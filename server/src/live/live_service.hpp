@@ -114,9 +114,11 @@ class live_service : public bouts::broadcaster {
   // On the worker that played it: the finisher, and the broadcast if `tape`.
   void begin(const storage::bout_record& b, const std::string& start, int frames,
              std::optional<frame_tape> tape, std::function<void()> finish);
-  // Shows `tape` from `b.broadcast_start`, with the waiting viewers.
-  // Under mutex_; the caller starts what it returns, outside the lock.
-  std::shared_ptr<broadcast> show_locked(const storage::bout_record& b, std::shared_ptr<const frame_tape> tape);
+  // A broadcast of `tape` (reads the ratings: outside mutex_).
+  std::shared_ptr<broadcast> make_cast(const storage::bout_record& b, std::shared_ptr<const frame_tape> tape);
+  // Under mutex_: `cast` is this node's broadcast of its bout, with the
+  // viewers waiting for it; the caller then starts it, outside the lock.
+  void show_locked(const std::shared_ptr<broadcast>& cast);
   void started(const std::shared_ptr<broadcast>& cast, const std::string& start);
   void adopted(const storage::bout_record& b, std::shared_ptr<const frame_tape> tape);
   // After the last frame, while no result has come: looks each second.

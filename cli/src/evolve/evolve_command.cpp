@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <ostream>
 
 #include <nlohmann/json.hpp>
@@ -97,13 +98,27 @@ std::string bar(double fraction, int width = 20) {
 
 void write_text(const fs::path& p, const std::string& text) { write_bytes(p.string(), text.data(), text.size()); }
 
-std::string upload_champion(const model& champion, const std::string& name, const evolve_options& o) {
-  const http::server_url server = resolve_server(o.remote);
-  const std::string token = resolve_token(o.remote, server);
-  http::client client(server);
+// Where --upload sends the champion, and with which token. An explicit
+// --server wins; else a server given as --opponents, since the champion of a
+// server's ladder belongs on that ladder; else $SODASUMO_SERVER or the default.
+struct upload_target {
+  http::server_url server;
+  std::string token;
+};
+
+upload_target resolve_upload_target(const evolve_options& o) {
+  const bool server_given = !o.remote.server.empty() || (o.remote.top_server && !o.remote.top_server->empty());
+  upload_target t;
+  t.server = server_given || !is_url(o.opponents) ? resolve_server(o.remote) : http::parse_server_url(o.opponents);
+  t.token = resolve_token(o.remote, t.server);
+  return t;
+}
+
+std::string upload_champion(const model& champion, const std::string& name, const upload_target& target) {
+  http::client client(target.server);
   const auto r = client.post("/api/models?name=" + http::query_value(name), export_model(champion), "application/xml",
-                             {{"Authorization", "Bearer " + token}});
-  if (r.status < 200 || r.status > 299) throw api_error(r, server, "the champion");
+                             {{"Authorization", "Bearer " + target.token}});
+  if (r.status < 200 || r.status > 299) throw api_error(r, target.server, "the champion");
   const json j = json::parse(r.body, nullptr, false);
   return j.is_discarded() ? std::string() : text_of(j, "id");
 }
@@ -115,6 +130,10 @@ int run_evolve(evolve_options o, context& ctx) {
   o.ga.bout.seconds = o.seconds;
   o.ga.seed = o.seed;
   if (o.ga.elites >= o.ga.population) throw cli_error(usage, "--elites must be smaller than --population.");
+  // Before any bout: a missing token found after an hour of evolving would
+  // cost the user the upload, or the hour.
+  std::optional<upload_target> upload;
+  if (o.upload) upload = resolve_upload_target(o);
 
   std::vector<model> seeds;
   for (const auto& f : o.seeds) seeds.push_back(load_model_file(f));
@@ -192,13 +211,14 @@ int run_evolve(evolve_options o, context& ctx) {
                                            std::to_string(o.ga.generations) + ", " + o.rules + " " +
                                            std::to_string(o.seconds) + " s, seed " + std::to_string(o.seed)));
   std::string uploaded;
-  if (o.upload) uploaded = upload_champion(champion, champion.name, o);
+  if (upload) uploaded = upload_champion(champion, champion.name, *upload);
 
   if (o.remote.json) {
     json j{{"champion_hash", champ.hash},
            {"fitness", champ.fitness},
            {"opponent_points", champ.opponent_points},
            {"generations", o.ga.generations},
+           {"opponents", opponents.size()},
            {"champion", (out / "champion.xml").string()}};
     if (o.upload) j["uploaded_model_id"] = uploaded;
     *ctx.out << j.dump(2) << "\n";

@@ -75,6 +75,7 @@ if(SODA_BUILD_SERVER)
     server/openapi_test.cpp
     server/contract_coverage_test.cpp
     server/cli_e2e_test.cpp
+    server/evolve_e2e_test.cpp
     server/league_schedule_test.cpp
     server/league_test.cpp
     server/league_crash_test.cpp

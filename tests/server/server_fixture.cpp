@@ -128,9 +128,9 @@ void running_server::stop() {
 cli_result run_cli(const std::filesystem::path& dir, const std::string& server_url,
                    const std::string& args) {
   const auto out = dir / "out.txt", err = dir / "err.txt";
-  const std::string cmd = "XDG_CONFIG_HOME='" + (dir / "config").string() + "' " + SODA_CLI_BINARY +
-                          " --server " + server_url + " " + args + " >'" + out.string() + "' 2>'" +
-                          err.string() + "'";
+  const std::string server = server_url.empty() ? "" : " --server " + server_url;
+  const std::string cmd = "XDG_CONFIG_HOME='" + (dir / "config").string() + "' " + SODA_CLI_BINARY + server + " " +
+                          args + " >'" + out.string() + "' 2>'" + err.string() + "'";
   const int status = std::system(cmd.c_str());
   cli_result r;
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

@@ -86,7 +86,8 @@ struct cli_result {
 };
 // The real CLI binary, `sodasumo --server URL ARGS` (ARGS is shell text),
 // with its config home and its output files in `dir`, so stdout is not a
-// terminal and no test shares another's stored token.
+// terminal and no test shares another's stored token. An empty URL leaves
+// --server out, for what a command does when it is not told.
 cli_result run_cli(const std::filesystem::path& dir, const std::string& server_url,
                    const std::string& args);
 std::string read_text(const std::filesystem::path& p);

@@ -6,7 +6,9 @@
    alternating so both see the same machine; medians and their ratio.
 2. Python overhead per bout: sodasumo.bout() on that pair and settings against
    soda_bench's bout/daintywalker-carefulslug/broad_phase (the same run_bout)
-   from the same build, alternating rounds; medians and the overhead in %.
+   from the same build, alternating rounds; medians and the overhead in %. Both
+   must run the same kernels (SODASUMO_VECTOR_KERNELS=baseline times the SSE2
+   path in both).
 
     PYTHONPATH=build/release/python /usr/bin/python3 bench/python_bench.py --build build/release
 
@@ -38,7 +40,13 @@ def cpp_bout_ms(bench):
     out = subprocess.run([bench, "--benchmark_filter=^bout/daintywalker-carefulslug/broad_phase$",
                           "--benchmark_format=json", "--benchmark_min_time=1"],
                          check=True, capture_output=True, text=True).stdout
-    b = json.loads(out)["benchmarks"][0]
+    report = json.loads(out)
+    # Both sides choose their kernels alike (SODASUMO_VECTOR_KERNELS included);
+    # a figure from two different paths would time the kernels, not the module.
+    kernels = report["context"]["vector_kernels"]
+    if kernels != sodasumo.vector_kernels():
+        raise SystemExit(f"soda_bench runs {kernels} kernels, the module {sodasumo.vector_kernels()}")
+    b = report["benchmarks"][0]
     assert b["time_unit"] == "ms"
     return b["real_time"]
 
@@ -73,7 +81,8 @@ def main():
         py.append(timed(lambda: [sodasumo.bout(dainty, slug, **SETTINGS) for _ in range(n)]) / n * 1000)
     mc, mp = statistics.median(cpp), statistics.median(py)
     print(f"one bout daintywalker-carefulslug: soda_bench median {mc:.3f} ms, sodasumo.bout median {mp:.3f} ms, "
-          f"overhead {(mp / mc - 1) * 100:+.1f}% (rounds {a.rounds}, {n} bouts per Python round)")
+          f"overhead {(mp / mc - 1) * 100:+.1f}% (rounds {a.rounds}, {n} bouts per Python round, "
+          f"{sodasumo.vector_kernels()} kernels)")
 
 
 if __name__ == "__main__":

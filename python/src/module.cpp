@@ -15,6 +15,7 @@
 #include <pybind11/stl.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -29,6 +30,7 @@
 #include "soda/model_xml.hpp"
 #include "soda/solo.hpp"
 #include "soda/variation.hpp"
+#include "soda/vector_kernels.hpp"
 
 namespace py = pybind11;
 
@@ -268,6 +270,18 @@ PYBIND11_MODULE(sodasumo, mod) {
                                               PyExc_ValueError, nullptr);
   if (!load_error_type) throw py::error_already_set();
   mod.attr("LoadError") = py::handle(load_error_type);
+  // The kernels as the CLI and soda_bench choose them: with the variable set,
+  // all three run the same path, so a comparison of their times stays one of
+  // like with like (bench/python_bench.py checks it).
+  if (const char* word = std::getenv("SODASUMO_VECTOR_KERNELS")) {
+    const auto kernels = soda::parse_vector_kernels(word);
+    if (!kernels)
+      throw py::import_error("SODASUMO_VECTOR_KERNELS must be 'widest' or 'baseline', not '" + std::string(word) + "'");
+    soda::use_vector_kernels(*kernels);
+  }
+  mod.def(
+      "vector_kernels", [] { return std::string(soda::vector_kernels_in_use()); },
+      "The instruction set of the engine's kernels here: avx512f, avx2, sse2 or scalar (same bits whichever)");
   mod.attr("FRAMES_PER_SECOND") = soda::frames_per_second;
   mod.attr("MAX_BOUT_SECONDS") = soda::max_bout_seconds;
 

@@ -44,6 +44,29 @@ def test_daintywalker_carefulslug_matches_the_cli(cli, shared_models):
         assert r.to_dict() == cli_bout(cli, a, b, "--ruleset", rules)
 
 
+def test_the_kernels_follow_sodasumo_vector_kernels_with_the_same_bits(project_models):
+    # As in the CLI and soda_bench, so one machine can run (and time) the path
+    # that CPUs without AVX-512F or AVX2 take.
+    assert sodasumo.vector_kernels() in ("avx512f", "avx2", "sse2", "scalar")
+    a, b = project_models / "caterpillar.xml", project_models / "inchworm.xml"
+    code = ("import sodasumo, sys; "
+            "r = sodasumo.bout(sodasumo.load(sys.argv[1]), sodasumo.load(sys.argv[2]), seconds=10); "
+            "print(sodasumo.vector_kernels(), r.trajectory_hash)")
+
+    def run(word):
+        return subprocess.run([sys.executable, "-c", code, str(a), str(b)], capture_output=True, text=True,
+                              env={**os.environ, "SODASUMO_VECTOR_KERNELS": word})
+
+    baseline = run("baseline")
+    assert baseline.returncode == 0, baseline.stderr
+    kernels, trajectory_hash = baseline.stdout.split()
+    assert kernels in ("sse2", "scalar")
+    assert int(trajectory_hash) == sodasumo.bout(sodasumo.load(a), sodasumo.load(b), seconds=10).trajectory_hash
+    bad = run("fastest")
+    assert bad.returncode != 0
+    assert "SODASUMO_VECTOR_KERNELS must be 'widest' or 'baseline', not 'fastest'" in bad.stderr
+
+
 def test_load_errors_carry_the_loaders_message(cli, tmp_path, project_models):
     m = sodasumo.load(project_models / "inchworm.xml")
     m.friction = 7  # outside [0, 1]: export writes it, the loader refuses it

@@ -44,6 +44,12 @@ set_target_properties(soda_common PROPERTIES POSITION_INDEPENDENT_CODE ON
   # stays the translation unit its machine code was measured as, and the AVX2
   # files keep their own XXH_VECTOR and target attributes.
   UNITY_BUILD OFF)
+# Every function starts a cache line: each object's code then sits at the same
+# offset within cache lines wherever it is linked. At the default 16 bytes the
+# module's copy sat 16 bytes off soda_bench's, and the same instructions ran
+# about 3 % slower there (docs/evolve.md, Figures). Padding between functions
+# is never executed and changes no bits.
+target_compile_options(soda_common PRIVATE -falign-functions=64)
 set(soda_linker_is_shared
   "$<IN_LIST:$<TARGET_PROPERTY:TYPE>,SHARED_LIBRARY;MODULE_LIBRARY>")
 target_include_directories(soda_common PUBLIC include PRIVATE src ${XXHASH_INCLUDE_DIRS})

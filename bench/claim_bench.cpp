@@ -214,7 +214,7 @@ int main(int argc, char** argv) {
               [&](int n) {
                 admin->run_script("TRUNCATE bouts CASCADE; INSERT INTO bouts(kind, priority, left_id, "
                                   "right_id, ruleset, seconds, left_dir, right_dir) SELECT 'ladder', "
-                                  "g % 3, 1, 2, 'classic', 10, 'right', 'left' FROM generate_series(1, " +
+                                  "g % 3, 1, 2, 'classic', 10, 'as-saved', 'as-saved' FROM generate_series(1, " +
                                   std::to_string(n) + ") g");
                 admin->run_script("VACUUM ANALYZE bouts");  // not in the implicit transaction above
               },
@@ -236,7 +236,7 @@ int main(int argc, char** argv) {
                     lite.exec("DELETE FROM bouts; INSERT INTO bouts(kind, priority, left_id, right_id, "
                               "ruleset, seconds, left_dir, right_dir) WITH RECURSIVE g(i) AS (SELECT 1 "
                               "UNION ALL SELECT i + 1 FROM g WHERE i < " + std::to_string(n) +
-                              ") SELECT 'ladder', i % 3, 1, 2, 'classic', 10, 'right', 'left' FROM g");
+                              ") SELECT 'ladder', i % 3, 1, 2, 'classic', 10, 'as-saved', 'as-saved' FROM g");
                   },
                   [&] { return std::make_unique<sqlite_bench_connection>(lite); }, &lite_lock};
 

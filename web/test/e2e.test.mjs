@@ -223,6 +223,28 @@ describe("web client in Chromium", { concurrency: false }, () => {
     await screenshot(page, "live-end");
   });
 
+  test("live: a viewer cut off by a server crash reconnects and sees the broadcast through", { timeout: 90000 }, async () => {
+    const ladder = (await api.get("/api/ladder?limit=2")).json.ladder;
+    const r = await client(server.url, token).post("/api/bouts", { left: ladder[0].model.id, right: ladder[1].model.id, seconds: 8, live: true });
+    assert.equal(r.status, 202, r.text);
+    await page.goto(`${server.url}/bouts/${r.json.id}`);
+    await page.waitForSelector(".live-badge:not([hidden])", { timeout: 30000 });
+    await page.waitForFunction(() => (Number(document.querySelector(".frame-counter").textContent.split("/")[0]) || 0) > 25, null, { timeout: 30000 });
+    const before = await frameOf(page);
+    // The restarted server plays the bout again and keeps its stored start:
+    // the broadcast goes on from where it is, not from frame 0.
+    await server.crashAndRestart();
+    await page.waitForFunction(() => Number(document.querySelector(".player")?.dataset.reconnects || 0) > 0, null, { timeout: 10000 });
+    await page.waitForFunction((f) => (Number(document.querySelector(".frame-counter").textContent.split("/")[0]) || 0) > f + 25,
+      before, { timeout: 30000 });
+    const shown = await page.textContent(".bout-status");
+    assert.ok(shown.startsWith("Live"), `live again after the reconnection, not a replay: "${shown}"`);
+    await page.waitForSelector(".player-score:not([hidden])", { timeout: 30000 });
+    await page.waitForFunction(() => document.querySelector(".bout-info .result"), null, { timeout: 10000 });
+    const after = (await api.get(`/api/bouts/${r.json.id}`)).json;
+    assert.equal(after.status, "done");
+  });
+
   test("TV: /api/tv plays bouts one after another", { timeout: 90000 }, async (t) => {
     const probe = await api.get("/api/tv");
     assert.equal(probe.status, 426, 'GET /api/tv without an upgrade answers 426');

@@ -56,11 +56,16 @@ export async function startServer({ args = [], seed = true } = {}) {
     flags.push(k);
     if (v !== null) flags.push(v);
   }
-  const proc = spawn(bin, flags, { stdio: ["ignore", "ignore", "pipe"] });
   let stderr = "";
-  proc.stderr.on("data", (d) => { stderr += d; if (stderr.length > 100000) stderr = stderr.slice(-50000); });
   let exited = null;
-  proc.on("exit", (code, signal) => { exited = { code, signal }; });
+  let proc = null;
+  const launch = (withFlags) => {
+    exited = null;
+    proc = spawn(bin, withFlags, { stdio: ["ignore", "ignore", "pipe"] });
+    proc.stderr.on("data", (d) => { stderr += d; if (stderr.length > 100000) stderr = stderr.slice(-50000); });
+    proc.on("exit", (code, signal) => { exited = { code, signal }; });
+  };
+  launch(flags);
   const t0 = Date.now();
   let port = null;
   while (Date.now() - t0 < 30000) {
@@ -77,10 +82,29 @@ export async function startServer({ args = [], seed = true } = {}) {
     try { const r = await fetch(`${url}/healthz`); if (r.ok) break; } catch { /* not yet */ }
     await sleep(50);
   }
+  const healthy = async () => {
+    const since = Date.now();
+    while (Date.now() - since < 30000) {
+      if (exited) throw new Error(`server exited (${JSON.stringify(exited)}): ${stderr}`);
+      try { const r = await fetch(`${url}/healthz`); if (r.ok) return; } catch { /* not yet */ }
+      await sleep(50);
+    }
+    throw new Error(`server did not come back: ${stderr}`);
+  };
   return {
-    url, port, adminToken, help, bin, dir, proc,
+    url, port, adminToken, help, bin, dir,
+    get proc() { return proc; },
     get stderr() { return stderr; },
     has: (flag) => help.includes(flag),
+    /** kill -9, then the same server on the same port and database file (a crash and a restart). */
+    async crashAndRestart() {
+      proc.kill("SIGKILL");
+      while (!exited) await sleep(20);
+      const again = [...flags];
+      again[again.indexOf("--listen") + 1] = `127.0.0.1:${port}`;
+      launch(again);
+      await healthy();
+    },
     async stop() {
       if (!exited) {
         proc.kill("SIGTERM");

@@ -70,13 +70,29 @@ export async function render(main, params, query) {
   } else if (bout.status === "failed") {
     player.setMessage(`The bout failed: ${bout.error || "unknown error"}`);
   } else {
-    live = watchLive(`/api/bouts/${id}/live`, player, status, {
-      onBout: (msg) => { if (msg.bout) { bout = msg.bout; renderInfo(info, bout, revealed, reveal); } },
-      onResult: (msg) => { if (msg.bout) { bout = msg.bout; renderInfo(info, bout, revealed, reveal); } status.textContent = "Finished."; },
-      onUnavailable: () => { if (!closed) waitThenLoad(); },
-      // Closed before the end (a server restart, a network drop): wait for the stored result.
-      onClose: () => { if (!closed && !(live.stream && live.stream.trailer)) waitThenLoad(); },
-    });
+    // Cut off before the end (a server restart, a node of a fleet gone, a
+    // network drop): every node shows a broadcast from the same stored start
+    // (docs/live.md), so connect again and carry on where the bout is now.
+    // After a few refused attempts, wait for the stored result instead.
+    let attempts = 0;
+    const reconnect = () => {
+      if (closed) return;
+      if (++attempts > 5) { waitThenLoad(); return; }
+      status.textContent = "Reconnecting…";
+      player.el.dataset.reconnects = String(Number(player.el.dataset.reconnects || 0) + 1);
+      setTimeout(connect, 500 * attempts);
+    };
+    const connect = () => {
+      if (closed) return;
+      live = watchLive(`/api/bouts/${id}/live`, player, status, {
+        onBout: (msg) => { attempts = 0; if (msg.bout) { bout = msg.bout; renderInfo(info, bout, revealed, reveal); } },
+        onResult: (msg) => { if (msg.bout) { bout = msg.bout; renderInfo(info, bout, revealed, reveal); } status.textContent = "Finished."; },
+        // Nothing came: no live stream here, or the server is not back yet.
+        onUnavailable: () => { if (!closed) { if (attempts > 0) reconnect(); else waitThenLoad(); } },
+        onClose: () => { if (!closed && !(live.stream && live.stream.trailer)) reconnect(); },
+      });
+    };
+    connect();
   }
   return cleanup;
 }

@@ -8,11 +8,13 @@
 // - bout_stored, ladder_changed: on the worker that stored the result (or
 //   the thread stopping the pool, at shutdown). Subscribers may do CPU work
 //   and store calls there (the ladder's refit does), as a worker may.
+// - broadcast_started: on the worker that started the broadcast. Its
+//   subscriber (live_service::adopt) only queues a replay job.
 // - model_changed, league_changed, bouts_queued: on an IO thread (a
 //   handler), the import thread, the league scheduler's thread or a worker.
 //   Subscribers must be quick and must not block: set a flag, drop a
 //   snapshot, notify a condition variable. No store calls, no waiting.
-// - from another node (next phase): a notification listener decodes each
+// - from another node (events/postgres_relay): a notification listener decodes each
 //   notification into the same event and publishes it with
 //   origin::another_node on its own thread. Subscribers do not change; the
 //   same rules hold, since that thread is neither an IO thread nor a worker.

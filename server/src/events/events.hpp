@@ -10,7 +10,7 @@
 // - Events carry ids and plain records (storage/records.hpp), never pointers
 //   or references into a session, a thread or a cache: the same event can
 //   be serialised and arrive from another process (PostgreSQL LISTEN/NOTIFY,
-//   next phase) and mean the same thing.
+//   events/postgres_relay.hpp) and mean the same thing.
 // - Events are facts about the database, not requests: a subscriber decides
 //   what to do; a publisher does not know who listens (events/bus.hpp).
 #pragma once
@@ -24,8 +24,8 @@
 namespace soda::server::events {
 
 // A bout's result, or its failure, is stored (`bout.status` is "done" or
-// "failed"). Published by the worker pool: for a broadcast bout when the
-// broadcast has shown its last frame and its result has been stored.
+// "failed"). Published by the worker pool: for a broadcast bout once its
+// last frame is due and its result has been stored.
 struct bout_stored {
   storage::bout_record bout;     // as stored: status, result or error
   bool match_completed = false;  // its match's outcome was stored with it

@@ -65,6 +65,7 @@ add_library(sodasumo_server_lib STATIC
   src/leagues/season_machine.cpp
   src/events/events.cpp
   src/events/postgres_relay.cpp
+  src/events/bout_wire.cpp
   src/events/bus.cpp
   src/bouts/model_cache.cpp
   src/bouts/bout_runner.cpp

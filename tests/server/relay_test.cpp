@@ -35,10 +35,49 @@ events::event round_trip(const events::event& e) {
 TEST(RelayWire, EveryEventDecodesToItself) {
   storage::bout_record b;
   b.id = 7;
+  b.spec = {storage::bout_kind::ladder, 3, 4, soda::ruleset::classic, 60, soda::direction::inverted,
+            soda::direction::automatic, 11, true};
+  b.match_id = 5;
+  b.leg = 2;
+  b.priority = 3;
+  b.left_name = "a\"b";
+  b.right_name = "ünïcode";
+  b.status = storage::bout_status::done;
+  b.attempts = 2;
+  b.created = "2026-12-22T12:00:00.000Z";
+  b.started = "2026-12-22T12:00:01.000Z";
+  b.result = storage::stored_result{-3, soda::winner::right, 3001, 17, 0.1 + 0.2, "00ff00ff00ff00ff",
+                                    true, false, false, true, 2};
+  // The whole record travels: the receiver reads nothing back.
   const auto stored = std::get<events::bout_stored>(round_trip(events::bout_stored{b, true}));
   EXPECT_EQ(stored.bout.id, 7);
-  EXPECT_EQ(stored.bout.status, storage::bout_status::done);  // as read back, not as sent
+  EXPECT_EQ(stored.bout.spec.ruleset, soda::ruleset::classic);
+  EXPECT_EQ(stored.bout.spec.left_dir, soda::direction::inverted);
+  EXPECT_EQ(stored.bout.spec.requested_by, 11);
+  EXPECT_TRUE(stored.bout.spec.live);
+  EXPECT_EQ(stored.bout.match_id, 5);
+  EXPECT_EQ(stored.bout.leg, 2);
+  EXPECT_EQ(stored.bout.left_name, "a\"b");
+  EXPECT_EQ(stored.bout.right_name, "ünïcode");
+  EXPECT_EQ(stored.bout.attempts, 2);
+  EXPECT_FALSE(stored.bout.finished.has_value());
+  ASSERT_TRUE(stored.bout.result.has_value());
+  EXPECT_EQ(stored.bout.result->winner, soda::winner::right);
+  EXPECT_EQ(stored.bout.result->contact_x, 0.1 + 0.2);  // bit for bit
+  EXPECT_EQ(stored.bout.result->trajectory_hash, "00ff00ff00ff00ff");
+  EXPECT_TRUE(stored.bout.result->right_mirrored);
+  EXPECT_EQ(stored.bout.result->tunnelled, 2);
   EXPECT_TRUE(stored.match_completed);
+  // A record too long for one notification goes as its id: read back.
+  storage::bout_record failed;
+  failed.id = 7;
+  failed.status = storage::bout_status::failed;
+  failed.error = std::string(9000, 'x');
+  const auto payload = events::encode(events::bout_stored{failed, false}, "node-a/1/ff");
+  EXPECT_LT(payload.size(), 8000u);
+  const auto long_one = std::get<events::bout_stored>(round_trip(events::bout_stored{failed, false}));
+  EXPECT_EQ(long_one.bout.status, storage::bout_status::done);  // as read back, not as sent
+  EXPECT_FALSE(long_one.bout.error.has_value());
   EXPECT_EQ(std::get<events::bouts_queued>(round_trip(events::bouts_queued{3})).count, 3);
   const auto model = std::get<events::model_changed>(
       round_trip(events::model_changed{12, events::model_change::natural_direction}));
@@ -51,10 +90,13 @@ TEST(RelayWire, EveryEventDecodesToItself) {
   const auto pass = std::get<events::league_changed>(
       round_trip(events::league_changed{std::nullopt, events::league_change::advanced}));
   EXPECT_FALSE(pass.league_id.has_value());
-  b.id = 9;
-  const auto started = std::get<events::broadcast_started>(round_trip(events::broadcast_started{b}));
+  storage::bout_record live;
+  live.id = 9;
+  live.status = storage::bout_status::running;
+  live.broadcast_start = "2026-12-22T12:30:00.000Z";
+  const auto started = std::get<events::broadcast_started>(round_trip(events::broadcast_started{live}));
   EXPECT_EQ(started.bout.id, 9);
-  EXPECT_EQ(started.bout.broadcast_start, "2026-12-22T12:00:00.000Z");  // as read back
+  EXPECT_EQ(started.bout.broadcast_start, "2026-12-22T12:30:00.000Z");  // as sent
   EXPECT_EQ(std::get<events::ladder_changed>(round_trip(events::ladder_changed{events::ladder_change::booked})).change,
             events::ladder_change::booked);
 }
@@ -68,6 +110,8 @@ TEST(RelayWire, APayloadThatIsNotAnEventIsRefused) {
                           R"({"node":"n","event":"bout_stored","bout":7})",
                           R"({"node":"n","event":"broadcast_started","bout":8})",
                           R"({"node":"n","event":"broadcast_started","bout":10})",
+                          // a record that does not parse is read back: bout 8 is not stored
+                          R"({"node":"n","event":"bout_stored","bout":8,"match_completed":false,"record":{"id":8}})",
                           R"({"node":"n","event":"league_changed","league":"4","change":"created"})"}) {
     EXPECT_FALSE(events::decode(bad, stored_bout).has_value()) << bad;
   }

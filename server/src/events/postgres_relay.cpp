@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
+#include "events/bout_wire.hpp"
 #include "storage/bouts.hpp"
 
 namespace soda::server::events {
@@ -37,6 +38,21 @@ std::optional<storage::row_id> id_of(const json& j) {
   return j.get<std::int64_t>();
 }
 
+// NOTIFY refuses payloads from 8000 bytes; a record that would not leave
+// room goes as its id alone, and the receivers read the row.
+constexpr std::size_t max_payload = 7500;
+
+// The bout the notification names: its record when it came along, else as
+// read from the database.
+std::optional<storage::bout_record> bout_of(
+    const json& j, storage::row_id id,
+    const std::function<std::optional<storage::bout_record>(storage::row_id)>& find_bout) {
+  if (const auto it = j.find("record"); it != j.end()) {
+    if (auto b = bout_from_wire(*it); b && b->id == id) return b;
+  }
+  return find_bout(id);
+}
+
 }  // namespace
 
 std::string encode(const event& e, const std::string& node) {
@@ -47,8 +63,10 @@ std::string encode(const event& e, const std::string& node) {
         if constexpr (std::is_same_v<T, bout_stored>) {
           j["bout"] = x.bout.id;
           j["match_completed"] = x.match_completed;
+          j["record"] = bout_to_wire(x.bout);
         } else if constexpr (std::is_same_v<T, broadcast_started>) {
           j["bout"] = x.bout.id;
+          j["record"] = bout_to_wire(x.bout);
         } else if constexpr (std::is_same_v<T, bouts_queued>) {
           j["count"] = x.count;
         } else if constexpr (std::is_same_v<T, model_changed>) {
@@ -63,7 +81,12 @@ std::string encode(const event& e, const std::string& node) {
         }
       },
       e);
-  return j.dump();
+  auto text = j.dump();
+  if (text.size() > max_payload && j.contains("record")) {
+    j.erase("record");
+    text = j.dump();
+  }
+  return text;
 }
 
 std::optional<relayed> decode(const std::string& payload,
@@ -78,13 +101,13 @@ std::optional<relayed> decode(const std::string& payload,
   if (kind == "bout_stored") {
     const auto id = id_of(j.value("bout", json()));
     if (!id || !j.value("match_completed", json()).is_boolean()) return std::nullopt;
-    auto bout = find_bout(*id);
+    auto bout = bout_of(j, *id, find_bout);
     if (!bout) return std::nullopt;
     out.what = bout_stored{std::move(*bout), j["match_completed"].get<bool>()};
   } else if (kind == "broadcast_started") {
     const auto id = id_of(j.value("bout", json()));
     if (!id) return std::nullopt;
-    auto bout = find_bout(*id);
+    auto bout = bout_of(j, *id, find_bout);
     // Stored before it was told, so a bout without a start is not this event.
     if (!bout || !bout->broadcast_start) return std::nullopt;
     out.what = broadcast_started{std::move(*bout)};

@@ -4,8 +4,8 @@
 // every cache, refit and waiting viewer reacts to a write wherever it was made.
 //
 // Out: a subscriber of every event (bus::subscribe_all) that takes only this
-// node's, encodes each (ids and kinds, never records: a notification carries
-// at most 8000 bytes) and queues it; a sender thread sends the queue with
+// node's, encodes each (ids and kinds; a bout's whole record as well when it
+// fits, since a notification carries less than 8000 bytes) and queues it; a sender thread sends the queue with
 // pg_notify on a session of its own. The publisher never waits on the
 // database, so the rule that IO-thread subscribers do not block holds. The
 // event follows its write's commit, so a node that dies between the two loses
@@ -13,8 +13,9 @@
 // their polls and rebuilds (events.hpp). A queue past `max_queued` drops the
 // oldest and says so once a minute.
 //
-// In: a listener thread on another session of its own; for bout_stored and
-// broadcast_started it reads the bout as stored. If the session drops it reconnects, and publishes
+// In: a listener thread on another session of its own. For bout_stored and
+// broadcast_started it takes the record that came along, or reads the bout
+// from the database when none did (bout_wire.hpp). If the session drops it reconnects, and publishes
 // ladder_changed and bouts_queued, since what it missed is unknown.
 //
 // Wire form: {"node": "...", "event": "bout_stored", ...} with the event's
